@@ -252,7 +252,10 @@ def _verdict_lines(summary: dict) -> list[Text]:
                 + (f" (also {worn})" if worn else "")
                 + (f", inclination 1:{1 / incl:.0f}" if incl > 0 else ", no inclination")
                 + ("; railforce's default for the gauge, not the case's wheels and rails"
-                   if prof["default_for_gauge"] else "")))
+                   if prof["default_for_gauge"] else "")
+                + ("; flange creep by FASTSIM with its spin"
+                   if prof.get("flange_creep", "fastsim") == "fastsim"
+                   else "; flange creep by Kalker and Polach without spin")))
         elif a.get("contact_model") == "conicity":
             lines.append(Text("  contact: the article's conicity model (tread and flange-side "
                               "conicity of the vehicle file)"))

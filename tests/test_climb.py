@@ -23,7 +23,8 @@ from railforce.climb.experiment import (
     run_climb,
     static_state,
 )
-from railforce.climb.model import REC, ClimbSetup, creep_fastsim, creep_polach, prepare
+from railforce.climb.model import REC, ClimbSetup, creep_polach, prepare
+from railforce.contact.fastsim import creep_fastsim
 from railforce.contact.hertz import hertz_ellipse
 from railforce.contact.kalker import kalker_coefficients
 from railforce.contact.profile_geometry import distance_minima, wheel_on_rail

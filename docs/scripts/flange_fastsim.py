@@ -1,16 +1,19 @@
-"""The flange contact's creep forces: railforce's compiled ``flange_creep`` (Kalker's linear
-coefficients of the flange's own Hertz ellipse, Polach's saturation, no spin) against FASTSIM
+"""The flange contact's creep forces: railforce's compiled ``flange_creep`` against FASTSIM
 (tests/fastsim_reference.py) without and with the flange's spin creepage, at the flange
 contact points of the shipped profile pairs (docs/validation.md §1h, "The flange contact's
-creep forces against FASTSIM"). FASTSIM runs on the tables' own ellipse: the
-rolling-direction curvature ``cos(delta_w) / r_f`` (Meusnier; ``delta_w`` the wheel's own
-contact angle) and C11, C22, C23 of ``railforce.contact.tables.kalker_extended`` (Kalker's
-table, extended beyond a/b = 10), so its linear limit is the tables' ``c_x_flange``,
-``c_y_flange`` (checked and printed).
+creep forces against FASTSIM"). ``flange_creep`` has two models: ``contact.flange_creep:
+polach`` (Kalker's linear coefficients of the flange's own Hertz ellipse, Polach's saturation,
+no spin; railforce 0.5.0-0.6.0), which the tables below compare, and ``fastsim`` (the default
+since 0.7.0: a FASTSIM table per wheel with the spin), which ``--table`` checks.
+FASTSIM runs on the tables' own ellipse: the rolling-direction curvature ``cos(delta_w) /
+r_f`` (Meusnier; ``delta_w`` the wheel's own contact angle) and C11, C22, C23 of
+``railforce.contact.tables.kalker_extended`` (Kalker's table, extended beyond a/b = 10), so
+its linear limit is the tables' ``c_x_flange``, ``c_y_flange`` (checked and printed).
 
     python docs/scripts/flange_fastsim.py            # the tables of validation.md
     python docs/scripts/flange_fastsim.py --grid     # FASTSIM's grid convergence there
-    python docs/scripts/flange_fastsim.py --proposal # two ways flange_creep could take spin
+    python docs/scripts/flange_fastsim.py --table    # the dynamics' FASTSIM table, and
+                                                     # Polach's spin extension, against FASTSIM
 
 Frame of the left wheel's flange contact (the right one is its mirror image): ``x`` forward,
 ``t = (0, cos d, sin d)`` the contact plane's lateral tangent (toward +y, i.e. toward the
@@ -63,6 +66,7 @@ from railforce.contact.wheel import flange_creep
 YOUNG, POISSON = 210e9, 0.28
 SHEAR = YOUNG / (2.0 * (1.0 + POISSON))
 MU = 0.30
+NO_TABLE = np.zeros((1, 2, 2, 2))  # no FASTSIM table: contact.flange_creep: polach
 PAIRS = {
     "GOST-10791-new on R65 1:20": dict(wheel="GOST-10791-new", rail="R65", gauge=1.520,
                                        b2b=1.440, inclination=1 / 20, r0=0.475),
@@ -128,7 +132,7 @@ def forces(point, normal, s, xi_rf, spin=True, strips=120, points=120, variant="
     """``(F_t, F_x)`` [N] by railforce and by FASTSIM (spin included or not)."""
     d = point["delta"]
     ft_rf, fx_rf = flange_creep(normal * math.sin(d), math.sin(d), s, xi_rf, point["c_x"],
-                                point["c_y"], MU)
+                                point["c_y"], MU, NO_TABLE, -1, 1.0)  # polach: no spin
     a, b, c = ellipse(point, normal, variant)
     phi = -math.sin(point["delta_wheel"]) / point["r0"] if spin else 0.0
     r = fastsim(a, b, normal, MU, SHEAR, *c, xi=-xi_rf, eta=s * math.cos(d), phi=phi,
@@ -170,28 +174,24 @@ def polach_spin(a, b, normal, friction, c11, c22, c23, xi, eta, phi):
     return -f * eta / sc + 9.0 / 16.0 * a * friction * normal * ks * km * phi / sc, -f * xi / sc
 
 
-def proposal(name, p):
-    """Two ways the compiled flange_creep could include spin, against FASTSIM with spin over
-    N 10-100 kN, s -0.02..0.02, xi 0 .. the flange's geometric one: Polach's spin extension,
-    and a FASTSIM table per wheel in the normalised creepages ``X = f11 xi / (mu N)``,
-    ``E = f22 eta / (mu N)`` (the spin's normalised size ``f23 phi / (mu N)`` is the same at
-    every N for the frozen flange point, so two dimensions suffice), 61 x 61 nodes uniform in
-    ``X / (1 + |X|)``, bilinear."""
-    from scipy.interpolate import RegularGridInterpolator
+def table_check(name, pair, p):
+    """The dynamics' flange creep (``contact.flange_creep: fastsim``: the FASTSIM table that
+    ``railforce.contact.tables`` makes for the wheel's flange, read by ``flange_creep``), and
+    Polach's spin extension, against FASTSIM with spin (120 x 120) over N 10-100 kN,
+    s -0.02..0.02, xi 0 .. the flange's geometric one."""
+    from railforce.contact.tables import flange_creep_table
 
+    w_p, r_p = shipped_profile(pair["wheel"]), shipped_profile(pair["rail"])
+    setup = ContactSetup(wheel_left=w_p, wheel_right=w_p, rail_left=r_p, rail_right=r_p,
+                         gauge=pair["gauge"], back_to_back=pair["b2b"],
+                         inclination=pair["inclination"], radius_left=pair["r0"],
+                         radius_right=pair["r0"])
+    left, right = (wheel_on_rail(setup, s) for s in ("left", "right"))
+    t_l, _ = wheelset_tables(left, right, pair["r0"], YOUNG, POISSON)
+    tab = flange_creep_table(t_l, MU)[None]
     d = p["delta"]
     phi = -math.sin(p["delta_wheel"]) / p["r0"]
     xg = (p["r_f"] - p["r0"]) / p["r0"]
-    a0, b0, c0 = ellipse(p, 50e3)
-    mun0 = MU * 50e3
-    u = np.linspace(-0.999, 0.999, 61)
-    nodes = u / (1.0 - np.abs(u))
-    big_x, big_e = np.meshgrid(nodes, nodes, indexing="ij")
-    tab = fastsim(a0, b0, 50e3, MU, SHEAR, *c0, xi=big_x * mun0 / (SHEAR * a0 * b0 * c0[0]),
-                  eta=big_e * mun0 / (SHEAR * a0 * b0 * c0[1]), phi=phi, strips=120,
-                  points=120)
-    ft_tab = RegularGridInterpolator((u, u), tab.fy / mun0)
-    fx_tab = RegularGridInterpolator((u, u), tab.fx / mun0)
     worst_pol = worst_tab = 0.0
     for n in (10e3, 25e3, 50e3, 100e3):
         a, b, c = ellipse(p, n)
@@ -203,26 +203,26 @@ def proposal(name, p):
                             points=120)
                 pol = polach_spin(a, b, n, MU, *c, -xi, eta, phi)
                 worst_pol = max(worst_pol, abs(pol[0] - float(r.fy)) / mun)
-                x = -xi * SHEAR * a * b * c[0] / mun
-                e = eta * SHEAR * a * b * c[1] / mun
-                q = np.array([[x / (1.0 + abs(x)), e / (1.0 + abs(e))]])
-                worst_tab = max(worst_tab, abs(float(ft_tab(q)[0]) * mun - float(r.fy)) / mun,
-                                abs(float(fx_tab(q)[0]) * mun - float(r.fx)) / mun)
-    print(f"{name}: against FASTSIM with spin (120 x 120), the largest error of F_t: Polach's "
-          f"spin extension {worst_pol:.3f} mu N; the normalised FASTSIM table (F_t, F_x) "
+                ft, fx = flange_creep(n * math.sin(d), math.sin(d), s, xi, p["c_x"], p["c_y"],
+                                      MU, tab, 0, 1.0)
+                worst_tab = max(worst_tab, abs(ft - float(r.fy)) / mun,
+                                abs(fx - float(r.fx)) / mun)
+    print(f"{name}: against FASTSIM with spin (120 x 120), the largest error: Polach's spin "
+          f"extension (F_t) {worst_pol:.3f} mu N; railforce's FASTSIM table (F_t, F_x) "
           f"{worst_tab:.4f} mu N")
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--grid", action="store_true", help="FASTSIM's grid convergence")
-    parser.add_argument("--proposal", action="store_true",
-                        help="how flange_creep could include spin, against FASTSIM")
+    parser.add_argument("--table", action="store_true",
+                        help="the dynamics' FASTSIM table (and Polach's spin extension) "
+                             "against FASTSIM")
     args = parser.parse_args(argv)
     for name, pair in PAIRS.items():
         p = flange_point(pair)
-        if args.proposal:
-            proposal(name, p)
+        if args.table:
+            table_check(name, pair, p)
             continue
         d = p["delta"]
         a1, b1, c1 = ellipse(p, 1.0)

@@ -1373,7 +1373,8 @@ class Contact(_Strict):
         "paper: F = K v_slip / v with K = gamma sqrt(R_k r), Eq. (6), (7), (18), the same K "
         "longitudinally and laterally; kalker: Kalker's linear theory, f11 = G a b C11 and "
         "f22 = G a b C22 on the Hertz ellipse of each wheel's tread load (see 'hertz'; spin "
-        "creep is not modelled by either law)."))
+        "creep is not modelled on the tread by either law; at the flange of profile contact "
+        "see flange_creep)."))
     creep_gamma: Number = qfield("Coefficient gamma of Eq. (18), 800-1600 in the paper "
                                  "(paper law only)", "dimensionless", default=1000.0,
                                  ge=100.0, le=5000.0)
@@ -1410,6 +1411,16 @@ class Contact(_Strict):
             "contact (and the profiles of its gauge when it names none), unless its "
             "creep_law is paper or its model is article: those get conicity (docs/"
             "case-format.md, 'The contact model a case gets')."))
+
+    # written into the resolved case (and its hash) only when not the default, so that the
+    # hash of every case written before 0.7.0 stays what it was
+    flange_creep: Literal["fastsim", "polach"] = Field(
+        "fastsim", exclude_if=lambda v: v == "fastsim", description=(
+            "Creep forces of the flange contact (model: profile): fastsim (default since "
+            "0.7.0): Kalker's FASTSIM on the flange's Hertz ellipse with its spin (sin of the "
+            "flange angle over the rolling radius, 1.8-2 1/m on standard flanges), tabulated "
+            "per wheel and flange friction; polach: Kalker's linear theory saturated by "
+            "Polach without spin, as railforce 0.5.0-0.6.0 computed it (docs/model.md §4.2)."))
 
     @model_validator(mode="after")
     def _check_profile_model(self) -> Contact:

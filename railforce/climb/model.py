@@ -39,6 +39,7 @@ import numpy as np
 
 from railforce._jit import jit
 from railforce.contact.creep import SAT_POLACH
+from railforce.contact.fastsim import creep_fastsim
 from railforce.contact.wheel import saturation
 
 __all__ = ["ClimbSetup", "Prepared", "prepare", "N_REC", "MAX_POINTS", "REC"]
@@ -300,49 +301,6 @@ def creep_polach(xi, eta, spin, normal, mu, a, b, f11, f22, f23):
     km = epm * (-de ** 3 / 3.0 + de * de / 2.0 - 1.0 / 6.0) + (1.0 - de * de) ** 1.5 / 3.0
     fx = -ftr * xi / s_c
     fy = -(ftr * eta + 9.0 / 16.0 * a * mu * ks * km * normal * spin) / s_c
-    return fx, fy
-
-
-@jit
-def creep_fastsim(xi, eta, spin, normal, mu, a, b, f11, f22, f23, n):
-    """Creep forces (F_x, F_y) of one contact by Kalker's FASTSIM (J. J. Kalker, A fast
-    algorithm for the simplified theory of rolling contact, Vehicle System Dynamics 11, 1982)
-    on an ``n`` x ``n`` grid, with one flexibility per creepage from Kalker's coefficients
-    (``L1 = 8 a^2 b / (3 f11)``, ``L2 = 8 a^2 b / (3 f22)``, ``L3 = pi a^3 b / (4 f23)``) and
-    the traction marched from the leading edge by the midpoint rule, as ``fastsim`` of the
-    tests' numpy reference (tests/fastsim_reference.py) with ``flexibility="three"``
-    (railforce's one FASTSIM, compiled for the time loop; the test compares the two)."""
-    if normal <= 0.0 or mu <= 0.0:
-        return 0.0, 0.0
-    kx = xi * 3.0 * f11 / (8.0 * a * a * b)
-    ky = eta * 3.0 * f22 / (8.0 * a * a * b)
-    ks = spin * 4.0 * f23 / (math.pi * a * a * a * b)
-    dy = 2.0 * b / n
-    p0 = 2.0 * normal / (math.pi * a * b)
-    fx = 0.0
-    fy = 0.0
-    for j in range(n):
-        yj = -b + dy * (j + 0.5)
-        half = a * math.sqrt(1.0 - (yj / b) ** 2)
-        dx = 2.0 * half / n
-        px = 0.0
-        py = 0.0
-        x_prev = half
-        slope_x = kx - ks * yj
-        for k in range(n):
-            x = half - dx * (k + 0.5)
-            step = x_prev - x
-            mid = 0.5 * (x_prev + x)
-            px -= slope_x * step
-            py -= (ky + ks * mid) * step
-            bound = mu * p0 * (1.0 - (x / a) ** 2 - (yj / b) ** 2)
-            size = math.sqrt(px * px + py * py)
-            if size > bound:
-                px *= bound / size
-                py *= bound / size
-            fx += px * dx * dy
-            fy += py * dx * dy
-            x_prev = x
     return fx, fy
 
 

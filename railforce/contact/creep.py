@@ -315,6 +315,8 @@ def creep_law_summary(contact, radius: float, static_load: float) -> dict:
     chosen = chosen_profiles(contact)
     if chosen is not None:
         out["profiles"] = {**chosen, "friction_flange": contact.friction_flange}
+        out["spin_creep"] = ("at the flange (FASTSIM), not on the tread"
+                             if chosen["flange_creep"] == "fastsim" else "not modelled")
         if contact.creep_law == "kalker":
             out["note"] = (
                 "profile contact: Kalker's coefficients are computed at each contact point "

@@ -900,13 +900,14 @@ class ProfileSet:
 def chosen_profiles(contact: Any) -> dict | None:
     """The profiles a case's ``contact`` section uses, as summary.json states them (its
     ``contact`` block and the verdict's assumptions): the names per wheel and rail, the
-    inclination (a tangent), and whether railforce chose them as its gauge's default; None
-    on the conicity model."""
+    inclination (a tangent), whether railforce chose them as its gauge's default, and the
+    flange contact's creep model (``contact.flange_creep``); None on the conicity model."""
     if getattr(contact, "model", "conicity") != "profile":
         return None
     p = contact.profiles
     return {"wheel": p.wheel, "wheels": dict(p.wheels), "rail": p.rail, "rails": dict(p.rails),
-            "inclination": float(p.inclination), "default_for_gauge": bool(p.default)}
+            "inclination": float(p.inclination), "default_for_gauge": bool(p.default),
+            "flange_creep": getattr(contact, "flange_creep", "fastsim")}
 
 
 def resolve_profiles(case: Any) -> ProfileSet | None:

@@ -25,7 +25,8 @@ pressed rail). Its contact angles include the roll, its contact points are where
 wheel touches.
 
 Simplifications (stated in docs/model.md): the contact is in the axle's plane (no yaw, no lead
-of the flange contact); the spin creepage is left out (as in the conicity model); a conformal
+of the flange contact); the tread's spin creepage is left out (the flange's enters through its
+FASTSIM table, :func:`flange_creep_table`, docs/model.md §4.2); a conformal
 contact (the sum of the lateral curvatures below :data:`MIN_LATERAL_CURVATURE`) is given that
 curvature.
 
@@ -49,10 +50,18 @@ from railforce.contact.hertz import hertz_ellipse
 from railforce.contact.kalker import kalker_coefficients
 
 #: Columns of a wheel's table (axis 2 of :attr:`ProfileTables.data`).
-(T_DR, T_TAN, T_CX, T_CY, T_PEN, T_TANF, T_SINF, T_DRF, T_CXF, T_CYF) = range(10)
+(T_DR, T_TAN, T_CX, T_CY, T_PEN, T_TANF, T_SINF, T_DRF, T_CXF, T_CYF, T_AF, T_BF, T_CSF,
+ T_SPF) = range(14)
 TABLE_FIELDS = ("radius_increment", "tan_contact_angle", "c_x", "c_y", "flange_penetration",
                 "tan_flange_angle", "sin_flange_angle", "flange_radius_increment",
-                "c_x_flange", "c_y_flange")
+                "c_x_flange", "c_y_flange", "a_flange", "b_flange", "c_spin_flange",
+                "spin_flange")
+#: The columns the flange's FASTSIM table is made of (:func:`flange_creep_tables`), not read
+#: by the compiled contact: the flange ellipse's semi-axes at 1 N [m] (``a`` along the rail),
+#: Kalker's ``f23 / N`` [m] (``G (a b)^1.5 C23`` at 1 N) and the spin creepage per unit
+#: rolling, ``sin(delta_w) / r0`` [1/m] (``delta_w`` the flange point's contact angle from the
+#: wheelset's rolled axle).
+FLANGE_FASTSIM_COLUMNS = (T_AF, T_BF, T_CSF, T_SPF)
 #: The wheel's tread region ends (toward the flange) where its profile first reaches this
 #: slope (45 deg): the contact angle of a flange flank is 60-70 deg, of a tread and its flange
 #: root below 45 deg.
@@ -73,7 +82,11 @@ class ProfileTables:
     with the wheelset centred (the lever arm of the contact forces, ``l0``; NaN: the vehicle's
     own for a case on the conicity model); ``touch`` (ntables, 3) per table where its flange
     touches the rail ``w_fc`` [m], the flange's contact angle there [rad] and the wheel
-    profile's flange height [m]."""
+    profile's flange height [m]; ``flange`` (nflange, nodes, nodes, 2) the flange contacts'
+    FASTSIM tables (:func:`flange_creep_table`), ``flange_index`` (ncases, nws, 2) the one of
+    each wheel (-1: the flange's creep by Kalker's linear theory and Polach's saturation, no
+    spin: ``contact.flange_creep: polach``), ``flange_friction`` (nflange,) the flange friction
+    each was made for."""
 
     data: np.ndarray
     w0: float
@@ -82,12 +95,17 @@ class ProfileTables:
     half_distance: np.ndarray | None = None
     touch: np.ndarray | None = None
     notes: tuple[str, ...] = ()
+    flange: np.ndarray | None = None
+    flange_index: np.ndarray | None = None
+    flange_friction: np.ndarray | None = None
 
     def subset(self, idx) -> ProfileTables:
         idx = np.asarray(idx, int)
         return ProfileTables(self.data, self.w0, self.dw, self.index[idx],
                              None if self.half_distance is None else self.half_distance[idx],
-                             self.touch, self.notes)
+                             self.touch, self.notes, self.flange,
+                             None if self.flange_index is None else self.flange_index[idx],
+                             self.flange_friction)
 
     def row(self, table: int, w: float) -> np.ndarray:
         """The interpolated columns of one table at ``w`` (numpy, for checks)."""
@@ -116,17 +134,20 @@ def kalker_extended(ratio: float, poisson: float) -> tuple[float, float, float]:
 
 
 def _creep_coefficients(radius, angle, curvature_wheel, curvature_rail, young, poisson):
-    """``(c_x, c_y)`` with ``K = c N^(2/3)``: Kalker's ``G a b C11``, ``G a b C22`` of the
-    Hertz ellipse, whose area ``a b`` grows as ``N^(2/3)``. The wheel's curvature in the
+    """``(c_x, c_y, a, b, c_s)`` at a normal force of 1 N: ``K = c N^(2/3)`` with Kalker's
+    ``G a b C11``, ``G a b C22`` of the Hertz ellipse, whose area ``a b`` grows as
+    ``N^(2/3)``; its semi-axes ``a`` (rolling direction), ``b``, which grow as ``N^(1/3)``;
+    and ``c_s = G (a b)^1.5 C23``, ``f23 = c_s N``. The wheel's curvature in the
     rolling direction at a point of contact angle ``angle`` (the wheel's own, from its axle)
     is ``cos(angle) / radius`` (Meusnier's theorem: the rolling circle's curvature 1/r seen
     along the surface's normal), which on a flange flank (60-70 deg) is a third to a half of
     1/r."""
     lateral = max(curvature_wheel + curvature_rail, MIN_LATERAL_CURVATURE)
     e = hertz_ellipse(1.0, math.cos(angle) / radius, lateral, young, poisson)  # at N = 1 N
-    c11, c22, _ = kalker_extended(e.a_over_b, poisson)
+    c11, c22, c23 = kalker_extended(e.a_over_b, poisson)
     g = e.shear_modulus
-    return g * e.a * e.b * c11, g * e.a * e.b * c22
+    ab = e.a * e.b
+    return g * ab * c11, g * ab * c22, e.a, e.b, g * ab**1.5 * c23
 
 
 def contact_position(side) -> float:
@@ -190,7 +211,7 @@ def wheel_table(side, r0: float, young: float, poisson: float,
             out[k, T_TAN] = math.tan(t["contact_angle"])
             out[k, T_CX], out[k, T_CY] = _creep_coefficients(
                 t["rolling_radius"], t["contact_angle"] - side.sign * phi[k],
-                t["curvature_wheel"], t["curvature_rail"], young, poisson)
+                t["curvature_wheel"], t["curvature_rail"], young, poisson)[:2]
         if flange_ok:
             f = _point(side, float(y[k]), float(phi[k]), gk, jf)
             tan_f = math.tan(f["contact_angle"])
@@ -198,14 +219,18 @@ def wheel_table(side, r0: float, young: float, poisson: float,
             out[k, T_TANF] = tan_f
             out[k, T_SINF] = math.sin(f["contact_angle"])
             out[k, T_DRF] = f["rolling_radius"] - r0
-            out[k, T_CXF], out[k, T_CYF] = _creep_coefficients(
-                f["rolling_radius"], f["contact_angle"] - side.sign * phi[k],
-                f["curvature_wheel"], f["curvature_rail"], young, poisson)
+            angle_w = f["contact_angle"] - side.sign * phi[k]  # from the rolled axle
+            (out[k, T_CXF], out[k, T_CYF], out[k, T_AF], out[k, T_BF],
+             out[k, T_CSF]) = _creep_coefficients(f["rolling_radius"], angle_w,
+                                                  f["curvature_wheel"], f["curvature_rail"],
+                                                  young, poisson)
+            out[k, T_SPF] = math.sin(angle_w) / r0
         elif t is None:
             raise ValueError(f"no contact on tread or flange at w = {w[k] * 1e3:.2f} mm")
         else:  # no flange point facing the rail yet: far away
             out[k, T_PEN], out[k, T_TANF], out[k, T_SINF] = -1.0, 1.0, 1.0 / math.sqrt(2.0)
             out[k, T_DRF] = out[k, T_CXF] = out[k, T_CYF] = 0.0
+            out[k, [T_AF, T_BF, T_CSF, T_SPF]] = 0.0
     return _beyond_flange_contact(w, out)
 
 
@@ -360,13 +385,19 @@ def _load_entry(key: str):
 
 
 def _store_entry(key: str, entry) -> None:
+    _store_arrays(_entry_path(key), table0=entry[0][0], table1=entry[1][0],
+                  position=np.array([e[1] for e in entry]),
+                  touch=np.array([e[2] for e in entry]))
+
+
+def _store_arrays(path: Path, **arrays) -> None:
+    """Arrays into the disk cache (an ``.npz`` written atomically)."""
     from railforce.outputs import write_file_atomic
 
     buf = io.BytesIO()
-    np.savez(buf, table0=entry[0][0], table1=entry[1][0],
-             position=np.array([e[1] for e in entry]), touch=np.array([e[2] for e in entry]))
+    np.savez(buf, **arrays)
     try:
-        write_file_atomic(_entry_path(key), buf.getvalue(), fsync=False)
+        write_file_atomic(path, buf.getvalue(), fsync=False)
     except OSError:  # a read-only home: no cache, same result
         pass
 
@@ -382,6 +413,7 @@ def tables_for_cases(cases) -> ProfileTables | None:
     tables: list[np.ndarray] = []
     touch: list[tuple[float, float, float]] = []
     keys: dict[tuple, int] = {}
+    keys_of: list[str] = []  # the key of each table, for its flange's FASTSIM tables
     index = None
     for n, case in enumerate(cases):
         if index is None:
@@ -410,7 +442,7 @@ def tables_for_cases(cases) -> ProfileTables | None:
                     pair = wheelset_tables(*sides, r0, young, poisson)
                     for table, prepared, side in zip(pair, sides, ("left", "right"),
                                                      strict=True):
-                        table[:, [T_CX, T_CY, T_CXF, T_CYF]] *= reduction  # Kalker's reduced
+                        table[:, [T_CX, T_CY, T_CXF, T_CYF, T_CSF]] *= reduction  # Kalker's reduced
                         w_fc, angle = _touch(table)
                         height = wheel_dimensions(ps.wheels[(ws, side)])["flange_height"] / 1e3
                         entry.append((table, contact_position(prepared), (w_fc, angle, height)))
@@ -419,12 +451,73 @@ def tables_for_cases(cases) -> ProfileTables | None:
             for j in range(2):
                 if (key, j) not in keys:
                     keys[(key, j)] = len(tables)
+                    keys_of.append(f"{key}-{j}")
                     tables.append(_CACHE[key][j][0])
                     touch.append(_CACHE[key][j][2])
                 index[n, i, j] = keys[(key, j)]
                 half[n, i] += 0.5 * _CACHE[key][j][1]
+    flange, flange_index, flange_friction = _flange_tables(cases, index, tables, keys_of)
     return ProfileTables(np.ascontiguousarray(np.stack(tables)), -W_RANGE, W_STEP, index,
-                         np.where(index[..., 0] >= 0, half, np.nan), np.array(touch))
+                         np.where(index[..., 0] >= 0, half, np.nan), np.array(touch),
+                         flange=flange, flange_index=flange_index,
+                         flange_friction=flange_friction)
+
+
+_FLANGE_CACHE: dict[str, np.ndarray] = {}
+
+
+def flange_creep_table(table: np.ndarray, friction: float) -> np.ndarray:
+    """The FASTSIM table of a wheel's flange contact (:func:`railforce.contact.fastsim.
+    flange_table`) for flange friction ``friction``: the flange point's ellipse, Kalker's
+    coefficients (with the case's reduction) and spin, where the flange touches its rail (the
+    table's last row: past the touch every column but the penetration is that point's)."""
+    from railforce.contact.fastsim import flange_table
+
+    at = table[-1]
+    if not at[T_CXF] > 0.0:
+        raise ValueError("the table's flange does not touch its rail within its range")
+    return flange_table(float(at[T_AF]), float(at[T_BF]), float(at[T_CXF]),
+                        float(at[T_CYF]), float(at[T_CSF]), -float(at[T_SPF]), friction)
+
+
+def _flange_tables(cases, index, tables, keys_of):
+    """Per wheel of each case on profile contact whose ``contact.flange_creep`` is
+    ``fastsim``, its flange's FASTSIM table for the case's flange friction (memory and disk
+    cache by the wheel table's key, the friction and the FASTSIM module's source)."""
+    from railforce.contact import fastsim
+
+    findex = np.full(index.shape, -1, np.int64)
+    made: dict[tuple[int, float], int] = {}
+    out: list[np.ndarray] = []
+    frictions: list[float] = []
+    digest = hashlib.sha256(Path(fastsim.__file__).read_bytes()
+                            + _SOURCE_DIGEST.encode()).hexdigest()[:16]
+    for n, case in enumerate(cases):
+        if (getattr(case.contact, "model", "conicity") != "profile"
+                or getattr(case.contact, "flange_creep", "fastsim") != "fastsim"):
+            continue
+        mu = float(case.contact.friction_flange)
+        for i in range(index.shape[1]):
+            for j in range(2):
+                t = int(index[n, i, j])
+                if (t, mu) not in made:
+                    key = hashlib.sha256(f"{keys_of[t]}|{mu!r}|{digest}".encode()).hexdigest()
+                    if key not in _FLANGE_CACHE:
+                        path = _entry_path(f"flange-{key}")
+                        try:
+                            with np.load(path, allow_pickle=False) as data:
+                                _FLANGE_CACHE[key] = np.array(data["table"])
+                        except Exception:  # noqa: BLE001 - absent or damaged: compute again
+                            _FLANGE_CACHE[key] = flange_creep_table(tables[t], mu)
+                            _store_arrays(path, table=_FLANGE_CACHE[key])
+                    made[(t, mu)] = len(out)
+                    out.append(_FLANGE_CACHE[key])
+                    frictions.append(mu)
+                findex[n, i, j] = made[(t, mu)]
+    if not out:
+        return None, findex, None
+    return np.ascontiguousarray(np.stack(out)), findex, np.array(frictions)
+
 
 
 def _touch(table: np.ndarray) -> tuple[float, float]:

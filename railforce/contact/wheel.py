@@ -32,6 +32,7 @@ import numpy as np
 
 from railforce._jit import flat_arrays, jit, jit_leaf
 from railforce.contact.creep import SAT_NONE, SAT_POLACH, SAT_SHEN_HEDRICK_ELKINS  # codes
+from railforce.contact.fastsim import flange_table_forces
 
 #: Width of the rounded corner of the profile at the flange root [m] (rolling_radius below).
 ROOT_WIDTH = 2e-3
@@ -158,20 +159,34 @@ def table_row(tab, k, w, w0, dw):
 
 
 @jit
-def flange_creep(h, sin_f, slip_lateral, xi_long, c_x, c_y, friction):
+def flange_creep(h, sin_f, slip_lateral, xi_long, c_x, c_y, friction, ftab, k, side):
     """Creep forces at a flange contact of horizontal force ``h`` (profile contact): the
-    normal force ``h / sin(delta_f)``, Kalker's coefficients of its own ellipse
-    (``K = c N^(2/3)``), the lateral creepage in the contact plane ``slip cos(delta_f)``, the
-    longitudinal one from the flange's larger rolling radius; Polach's saturation at
-    ``mu_flange N``. Returns ``(F_t, F_x)``: along the contact plane's lateral tangent (the one
-    pointing to +y) and longitudinal."""
+    normal force ``N = h / sin(delta_f)``, Kalker's coefficients of its own ellipse
+    (``f = c N^(2/3)``), the lateral creepage in the contact plane ``slip cos(delta_f)``, the
+    longitudinal one ``xi_long`` from the flange's larger rolling radius and the yaw rate.
+    With a FASTSIM table (``k >= 0``: table ``k`` of ``ftab``,
+    :func:`railforce.contact.fastsim.flange_table`) the forces are FASTSIM's with the flange's
+    spin at the normalised creepages ``X = f11 xi / (mu N)``, ``E = f22 eta / (mu N)`` in
+    Kalker's signs (``xi = -xi_long``; ``eta = side slip cos(delta_f)``: the right wheel's
+    contact is the mirror image of a left one, ``side`` +1 left, -1 right); with ``k < 0``
+    Kalker's linear theory saturated by Polach at ``mu_flange N``, without spin
+    (``contact.flange_creep: polach``). Returns ``(F_t, F_x)``: along the contact plane's
+    lateral tangent (the one pointing to +y) and longitudinal."""
     if h <= 0.0:
         return 0.0, 0.0
     normal = h / sin_f
     cos_f = math.sqrt(max(1.0 - sin_f * sin_f, 0.0))
-    ft, fx, _ = creep_forces(normal, slip_lateral * cos_f, xi_long, c_x, c_y, 2.0 / 3.0,
-                             SAT_POLACH, friction)
-    return ft, fx
+    if k < 0:
+        ft, fx, _ = creep_forces(normal, slip_lateral * cos_f, xi_long, c_x, c_y, 2.0 / 3.0,
+                                 SAT_POLACH, friction)
+        return ft, fx
+    if not friction > 0.0:
+        return 0.0, 0.0
+    scale = 1.0 / (friction * normal ** (1.0 / 3.0))  # f / (mu N) = c / (mu N^(1/3))
+    tx, ty = flange_table_forces(ftab, k, -c_x * xi_long * scale,
+                                 side * c_y * slip_lateral * cos_f * scale)
+    mun = friction * normal
+    return side * ty * mun, tx * mun
 
 
 @jit_leaf
@@ -179,7 +194,7 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
                      roll_load, speed, r0, l0, n_t, n_f, sin_g1, tan_g1, q0_l, q0_r, c_x, c_y,
                      exponent, sat_mode, friction, clr_l, clr_r, k_rail, c_rail, root_width,
                      ramp_length, load_tol, load_passes, curvature, out, row, full,
-                     tab, t_l, t_r, t_w0, t_dw, friction_flange):
+                     tab, t_l, t_r, t_w0, t_dw, friction_flange, ftab, f_l, f_r):
     """The contact forces of one wheelset: ``(sum Y, M_z)`` on the wheelset.
 
     ``y, psi`` and rates: wheelset lateral displacement and yaw; ``eta_*``: lateral rail
@@ -228,9 +243,9 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
         # the flange's creep forces: F_t along the contact plane's tangent (+y and up on the
         # left flange, +y and down on the right one), F_x longitudinal
         ft_l, fxf_l = flange_creep(h_l, sinf_l, slip_y / speed, drf_l / r0 + yaw_l, cxf_l,
-                                   cyf_l, friction_flange)
+                                   cyf_l, friction_flange, ftab, f_l, 1.0)
         ft_r, fxf_r = flange_creep(h_r, sinf_r, slip_y / speed, drf_r / r0 - yaw_l, cxf_r,
-                                   cyf_r, friction_flange)
+                                   cyf_r, friction_flange, ftab, f_r, -1.0)
         cosf_l = math.sqrt(max(1.0 - sinf_l * sinf_l, 0.0))
         cosf_r = math.sqrt(max(1.0 - sinf_r * sinf_r, 0.0))
         # vertical parts of the flange's normal and tangential forces

@@ -520,6 +520,17 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
               "term either).",
         "uk": "Спін-крип не моделюється жодним із законів крипу (модель статті також не має "
               "складової спіну)."},
+    "m_spin_flange": {
+        "en": "Spin creep is modelled at the flange contact only: its creep forces are Kalker's "
+              "FASTSIM (J. J. Kalker, A fast algorithm for the simplified theory of rolling "
+              "contact, Vehicle System Dynamics 11, 1982) on the flange's own Hertz ellipse "
+              "with the spin of its steep contact angle, tabulated per wheel and flange "
+              "friction (docs/model.md §4.2); the tread's creep has no spin term.",
+        "uk": "Спін-крип моделюється лише в контакті гребеня: його сили крипу — FASTSIM "
+              "Калкера (J. J. Kalker, A fast algorithm for the simplified theory of rolling "
+              "contact, Vehicle System Dynamics 11, 1982) на власному еліпсі Герца гребеня зі "
+              "спіном його крутого кута контакту, протабульований для кожного колеса й тертя "
+              "на гребені (docs/model.md §4.2); крип на поверхні кочення без складової спіну."},
     "m_kalker": {
         "en": "Kalker's coefficients (J. J. Kalker, Three-dimensional elastic bodies in rolling "
               "contact, Kluwer, 1990, Appendix E, Table E3; confirmed): f11 = G a b C11, "
@@ -1460,6 +1471,16 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
               "measured wheels and rails of the case",
         "uk": "— типові профілі railforce для цієї колії (нові стандартні), а не виміряні "
               "колеса й рейки випадку"},
+    "v_flange_fastsim": {
+        "en": "the flange contact's creep forces by Kalker's FASTSIM with the flange's spin "
+              "(contact.flange_creep: fastsim)",
+        "uk": "сили крипу в контакті гребеня за FASTSIM Калкера зі спіном гребеня "
+              "(contact.flange_creep: fastsim)"},
+    "v_flange_polach": {
+        "en": "the flange contact's creep forces by Kalker's linear theory and Polach's "
+              "saturation, without spin (contact.flange_creep: polach)",
+        "uk": "сили крипу в контакті гребеня за лінійною теорією Калкера з насиченням Поляха, "
+              "без спіну (contact.flange_creep: polach)"},
     "v_contact_conicity": {
         "en": "the reference article's conicity model (tread and flange-side conicity of the "
               "vehicle file)",

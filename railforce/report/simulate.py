@@ -691,7 +691,9 @@ def creep_law_texts(contact, block: dict | None, origin: str, radius: float,
     t = lang.t
     law = contact.creep_law
     gamma = contact.creep_gamma
-    forces = t("m_forces_paper" if law == "paper" else "m_forces_kalker") + " " + t("m_spin")
+    spin = ("m_spin_flange" if block is not None and (block.get("profiles") or {}).get(
+        "flange_creep") == "fastsim" else "m_spin")
+    forces = t("m_forces_paper" if law == "paper" else "m_forces_kalker") + " " + t(spin)
     paragraphs = []
     if block is None:  # not recorded by the simulation: not recomputed here
         paragraphs.append(t("m_contact_unavailable", error=origin))
@@ -894,7 +896,10 @@ def verdict_texts(block: dict, lang: Lang, *, n_criteria: int) -> dict:
             "v_contact_profiles", wheel=prof["wheel"], rail=prof["rail"],
             incl=f"1:{L.num(1 / incl, 0)}" if incl > 0 else "0",
             others=f" ({others})" if others else "")
-            + (" " + t("v_contact_default") if prof.get("default_for_gauge") else "")))
+            + (" " + t("v_contact_default") if prof.get("default_for_gauge") else "")
+            # a summary from before 0.7.0 has no flange_creep: its flange had no spin
+            + "; " + t("v_flange_fastsim" if prof.get("flange_creep") == "fastsim"
+                       else "v_flange_polach")))
     elif a.get("contact_model") == "conicity":
         facts.append(("v_contact", t("v_contact_conicity")))
     if a.get("friction_flange") is not None:  # older summaries do not record these

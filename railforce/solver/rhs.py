@@ -26,6 +26,7 @@ from collections import namedtuple
 import numpy as np
 
 from railforce._jit import jit, jit_leaf
+from railforce.contact.tables import TABLE_FIELDS
 from railforce.contact.wheel import (
     DAMPING_RAMP,
     ROOT_WIDTH,
@@ -50,8 +51,10 @@ from railforce.track.compiled import (
 __all__ = ["PEAK_FIELDS", "WHEELSET_FIELDS", "Packed", "batch_eval", "histories", "pack"]
 
 # per-wheelset parameters (last axis of Packed.wsp)
-# (the last two: each wheel's table of the profile contact, -1 for the conicity model)
-_LAG, _MW, _JX, _R0, _L0, _NT, _NF, _SING1, _TANG1, _Q0L, _Q0R, _CX, _CY, _TL, _TR = range(15)
+# (then: each wheel's table of the profile contact, -1 for the conicity model; each wheel's
+# flange FASTSIM table, -1 for none)
+(_LAG, _MW, _JX, _R0, _L0, _NT, _NF, _SING1, _TANG1, _Q0L, _Q0R, _CX, _CY, _TL, _TR, _FL,
+ _FR) = range(17)
 # per-case parameters (last axis of Packed.cp); then three for curved track, then the
 # flange's friction and the grid of the profile contact's tables
 (_V, _KEXP, _SAT, _MU, _CLRL, _CLRR, _KRAIL, _CRAIL, _CURVED, _LAGREF, _DSG0, _MUF, _TW0,
@@ -78,7 +81,7 @@ Packed = namedtuple(
     "Packed",
     "nf nws af_ptr af_col af_val ap_ptr ap_col ap_val minv wsp cp ws_y ws_psi "
     "sin_ptr sin_ch sin smp_s0 smp_ds smp_val smp_curv ffk ffc root_width ramp "
-    "load_tol load_passes nb bodies bidx dsg_ds dsg_val dsg_curv tab",
+    "load_tol load_passes nb bodies bidx dsg_ds dsg_val dsg_curv tab ftab",
 )
 # A namedtuple of arrays is passed by value, member by member: every field costs on every call
 # of case_eval (23 more fields cost 0.8 us of a 3 us right-hand side), so the curved track adds
@@ -110,7 +113,7 @@ def pack(model, load_tolerance: float, load_passes: int) -> Packed:
                                   per_vehicle(model.A_free_el, 2))
     ap_ptr, ap_col, ap_val = _csr(per_vehicle(model.A_pres, 2),
                                   per_vehicle(model.A_pres_el, 2))
-    wsp = np.empty((n, nws, 15))
+    wsp = np.empty((n, nws, 17))
     for k, a in ((_LAG, model.lag), (_MW, model.m_w), (_JX, model.jx_w), (_R0, model.r0),
                  (_L0, model.l0), (_NT, model.n_t), (_NF, model.n_f), (_SING1, model.sin_g1),
                  (_TANG1, model.tan_g1), (_Q0L, model.q0[..., 0]), (_Q0R, model.q0[..., 1]),
@@ -118,13 +121,26 @@ def pack(model, load_tolerance: float, load_passes: int) -> Packed:
         wsp[..., k] = np.broadcast_to(a, (n, nws))
     p = model.params
     tables = p.contact_tables
+    wsp[..., _FL] = wsp[..., _FR] = -1.0
+    ftab = np.zeros((1, 2, 2, 2))
     if tables is None:
         wsp[..., _TL] = wsp[..., _TR] = -1.0
-        tab = np.zeros((1, 2, 10))
+        tab = np.zeros((1, 2, len(TABLE_FIELDS)))
     else:
         wsp[..., _TL] = tables.index[..., 0]
         wsp[..., _TR] = tables.index[..., 1]
         tab = np.ascontiguousarray(tables.data, float)
+        if tables.flange is not None:  # the flange's creep by FASTSIM, with its spin
+            wsp[..., _FL] = tables.flange_index[..., 0]
+            wsp[..., _FR] = tables.flange_index[..., 1]
+            ftab = np.ascontiguousarray(tables.flange, float)
+            used = tables.flange_index >= 0
+            case_mu = np.broadcast_to(np.asarray(p.creep.friction_flange, float)[:, None, None],
+                                      used.shape)
+            if not np.array_equal(tables.flange_friction[tables.flange_index[used]],
+                                  case_mu[used]):
+                raise ValueError("a flange FASTSIM table was made for another flange friction "
+                                 "than its case's")
         if tables.half_distance is not None:  # the profiles' lever arm of the contact
             wsp[..., _L0] = np.where(np.isfinite(tables.half_distance),
                                      tables.half_distance, wsp[..., _L0])
@@ -187,7 +203,7 @@ def pack(model, load_tolerance: float, load_passes: int) -> Packed:
         *track_arrays(p.excitation),
         per_vehicle(model.ff_k, 2), per_vehicle(model.ff_c, 2), ROOT_WIDTH, DAMPING_RAMP,
         float(load_tolerance), int(load_passes), nb, bodies, np.ascontiguousarray(idx),
-        dsg_ds, dsg_val, dsg_curv, tab,
+        dsg_ds, dsg_val, dsg_curv, tab, ftab,
     )
 
 
@@ -384,7 +400,7 @@ def case_eval(c, t, x, P, sc, full):
             wp[_TANG1], wp[_Q0L], wp[_Q0R], wp[_CX], wp[_CY], cp[_KEXP], int(cp[_SAT]),
             cp[_MU], cp[_CLRL], cp[_CLRR], cp[_KRAIL], cp[_CRAIL], P.root_width, P.ramp,
             P.load_tol, P.load_passes, kappa, wout, i, full, P.tab, int(wp[_TL]),
-            int(wp[_TR]), cp[_TW0], cp[_TDW], cp[_MUF])
+            int(wp[_TR]), cp[_TW0], cp[_TDW], cp[_MUF], P.ftab, int(wp[_FL]), int(wp[_FR]))
         qdd[iy] += sum_y
         qdd[ipsi] += m_z
         if full:
