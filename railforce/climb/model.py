@@ -51,7 +51,7 @@ GRAVITY = 9.81
 
 # per-point record fields (MAX_POINTS rows per side): see REC
 REC = ("active", "angle", "normal", "fy", "fz", "u", "y_wheel", "depth", "fx", "xi", "eta",
-       "spin", "a", "b")
+       "spin", "a", "b", "ft", "radius")
 N_REC = len(REC)
 
 # wheel arrays (rows of Prepared.wheel)
@@ -309,10 +309,32 @@ def side_contact(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
                  prm, side, q, qd, gbuf, rec):
     """Contact forces of one wheel: returns (F_y, F_z, M_x, M_spin, elastic energy) on the
     wheelset (track frame, about its centre; M_spin about the axle) and fills ``rec``
+    (MAX_POINTS x N_REC) with its contact regions (the deepest MAX_POINTS).
+    The wheelset of ``railforce climb``: fixed yaw ``prm[4]``, no yaw rate, rails at rest
+    (:func:`wheel_forces` is the physics)."""
+    fy, fz, mx, my, mz, en = wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu,
+                                          P_datum, P_radius, hz, prm, side, prm[4], q[0],
+                                          q[1], q[2], q[3], qd[0], qd[1], qd[2], 0.0, gbuf,
+                                          rec)
+    cy, sy_ = math.cos(prm[4]), math.sin(prm[4])
+    cph, sph = math.cos(q[2]), math.sin(q[2])
+    return fy, fz, mx, -sy_ * mx + cy * cph * my + cy * sph * mz, en
+
+
+@jit
+def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_radius, hz,
+                 prm, side, yaw, y, z, phi, om, yd, zd, phid, psid, gbuf, rec):
+    """Contact forces of one wheel on its rail, the one implementation of the elastic profile
+    contact (``railforce climb`` and the vehicle's ``contact.model: climb``).
+
+    ``y, z, phi``: the wheelset's lateral position, centre height and roll relative to this
+    wheel's rail (the rail's own lateral and vertical displacement taken off), ``yd, zd,
+    phid`` their rates relative to the rail; ``om`` the spin, ``yaw`` the wheelset's yaw
+    [rad] and ``psid`` its yaw rate [rad/s] (relative to the track's frame: the creepages are
+    velocities relative to the rail). Returns ``(F_y, F_z, M_x, M_y, M_z, elastic energy)``
+    on the wheelset: forces in track axes, moments about its centre; fills ``rec``
     (MAX_POINTS x N_REC) with its contact regions (the deepest MAX_POINTS)."""
     sgn = 1.0 if side == 0 else -1.0
-    y, z, phi, om = q[0], q[1], q[2], q[3]
-    yd, zd, phid = qd[0], qd[1], qd[2]
     w0 = P_w0[side]
     nw = P_nw[side]
     u0 = P_u0[side]
@@ -331,18 +353,18 @@ def side_contact(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
         else:
             gbuf[i] = zw + z - P_rail[side, _R_Z, i]
     v = prm[3]
-    yaw = prm[4]
     cy, sy_ = math.cos(yaw), math.sin(yaw)
     cph, sph = math.cos(phi), math.sin(phi)
     # angular velocity: roll rate about x, spin about the axle e_a = Rx(phi) Rz(yaw) e_y
     eax, eay, eaz = -sy_, cy * cph, cy * sph
     wx = phid + om * eax
     wy = om * eay
-    wz = om * eaz
+    wz = om * eaz + psid
     fy_t = 0.0
     fz_t = 0.0
     mx_t = 0.0
-    ms_t = 0.0
+    my_t = 0.0
+    mz_t = 0.0
     energy = 0.0
     # regions: runs of grid points where the wheel penetrates the rail
     nreg = 0
@@ -435,6 +457,7 @@ def side_contact(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
         aa = 0.0
         bb = 0.0
         uc = u0 + i * hu
+        rrc = r0
         delta = 0.0
         yw = 0.0
         if n_tot > 0.0:
@@ -447,6 +470,7 @@ def side_contact(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
             be = _lin(Wk, _W_BE, w0, hw, nw, ye)
             yw = _lin(Wk, _W_YW, w0, hw, nw, ye)
             rr = _lin(Wk, _W_R, w0, hw, nw, ye)
+            rrc = rr
             slope_p = _lin(Wk, _W_SLOPE_P, w0, hw, nw, ye)
             xc = sgn * sy_ * (rr * slope_p - (datum + yw))
             py0 = sgn * (datum + ye)
@@ -489,7 +513,8 @@ def side_contact(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
         fy_t += Fy
         fz_t += Fz
         mx_t += Mx
-        ms_t += Mx * eax + My * eay + Mz * eaz
+        my_t += My
+        mz_t += Mz
         # record the region (the deepest MAX_POINTS are kept)
         slot = -1
         if nreg < MAX_POINTS:
@@ -518,8 +543,10 @@ def side_contact(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
             r[11] = spin
             r[12] = aa
             r[13] = bb
+            r[14] = fyc
+            r[15] = rrc
         i = j + 1
-    return fy_t, fz_t, mx_t, ms_t, energy
+    return fy_t, fz_t, mx_t, my_t, mz_t, energy
 
 
 @jit
