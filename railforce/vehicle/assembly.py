@@ -46,6 +46,10 @@ _AXES = ("x", "y", "z")
 _COORDS = ("x", "y", "z", "phi", "theta", "psi")
 _FREE = {"carbody": (1, 2, 3, 4, 5), "frame": (1, 2, 3, 4, 5), "wheelset": (1, 5)}
 _PRESCRIBED = {"wheelset": (2, 3)}
+#: ``assemble(..., free_wheelsets=True)`` (``contact.model: climb``, docs/climb.md): the
+#: wheelsets' vertical position and roll are degrees of freedom too, carried by the elastic
+#: wheel-rail contact, and nothing is prescribed
+_FREE_CLIMB = dict(_FREE, wheelset=(1, 2, 3, 5))
 
 
 def _skew(p):
@@ -137,6 +141,10 @@ class VehicleModel:
     #: the rail) in the vehicle [m]
     body_x: np.ndarray = field(default_factory=lambda: np.zeros(0))
     body_z: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    #: with free wheelsets (contact.model: climb) the indices of each wheelset's vertical
+    #: position and roll in the free vector (empty otherwise)
+    ws_z: np.ndarray = field(default_factory=lambda: np.zeros(0, int))
+    ws_phi: np.ndarray = field(default_factory=lambda: np.zeros(0, int))
     #: the part of K_ff, K_fp, K_pf, K_pp that is the geometric stiffness of the static preloads
     #: (K minus it is the elastic stiffness of the elements, which a rigid motion of the whole
     #: vehicle does not deflect: the curved track's frame offsets act through that part)
@@ -172,12 +180,15 @@ def _elements(vehicle, index) -> list[Element]:
     return out
 
 
-def assemble(vehicle) -> VehicleModel:
+def assemble(vehicle, *, free_wheelsets: bool = False) -> VehicleModel:
     """Build the :class:`VehicleModel` of a validated vehicle description.
 
     ``vehicle`` is a :class:`railforce.case.models.Vehicle` (any object with the same
     attributes works: ``bodies``, ``element_types``, ``connections``, ``wheel``).
+    ``free_wheelsets``: the wheelsets' z and phi are free coordinates (nothing prescribed;
+    ``contact.model: climb``); the static state, its preloads and wheel loads are the same.
     """
+    free_of = _FREE_CLIMB if free_wheelsets else _FREE
     names = list(vehicle.bodies)
     index = {n: i for i, n in enumerate(names)}
     kinds = [vehicle.bodies[n].kind for n in names]
@@ -243,13 +254,13 @@ def assemble(vehicle) -> VehicleModel:
     # --- partitions ------------------------------------------------------------------------
     free, free_labels, pres, pres_labels = [], [], [], []
     for i, (n, k) in enumerate(zip(names, kinds, strict=True)):
-        for j in _FREE[k]:
+        for j in free_of[k]:
             free.append(6 * i + j)
             free_labels.append(f"{n}.{_COORDS[j]}")
     ws_order = sorted(
         (i for i, k in enumerate(kinds) if k == "wheelset"), key=lambda i: -centre[i, 0]
     )
-    for i in ws_order:
+    for i in ws_order if not free_wheelsets else ():
         for j in _PRESCRIBED["wheelset"]:
             pres.append(6 * i + j)
             pres_labels.append(f"{names[i]}.{_COORDS[j]}")
@@ -323,6 +334,9 @@ def assemble(vehicle) -> VehicleModel:
         ws_psi=ws_psi,
         ws_mass=np.array([mass_full[6 * i] for i in ws_order]),
         ws_jx=np.array([mass_full[6 * i + 3] for i in ws_order]),
+        ws_z=np.array([free.index(6 * i + 2) for i in ws_order] if free_wheelsets else [], int),
+        ws_phi=np.array([free.index(6 * i + 3) for i in ws_order] if free_wheelsets else [],
+                        int),
         static_wheel_load=static_load,
         frame_force_k=ff_k,
         frame_force_c=ff_c,
