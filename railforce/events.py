@@ -13,7 +13,9 @@ Events (each with track position, time, wheelset, wheel and a sentence):
   at least ``climb_length`` of track (2 m, the EN 14363 window): friction no longer holds the
   flange down and climbing is predicted;
 - ``flange_overrun``: the wheel has moved outward past its clearance by more than the flange
-  height: in reality it would be over the rail head.
+  height: in reality it would be over the rail head;
+- ``derailed`` (``contact.model: climb`` only, docs/climb.md): the simulation followed the
+  wheel up its flange and stopped when the flange tip passed the rail's crown.
 """
 
 from __future__ import annotations
@@ -71,6 +73,15 @@ def detect_events(result, nadal_limit: float, climb_length: float = 2.0) -> list
                         to_x_m=float(x_ws[b - 1]), to_t_s=float(result.t[b - 1]),
                         y_q_mean=float(np.mean(h["y_q"][a:b, i, j])))
                     break
+    derailed = (getattr(result, "solver", None) or {}).get("derailed")
+    if derailed:  # contact.model: climb: the simulation stopped there (docs/climb.md)
+        d = derailed
+        events.append({"kind": "derailed", "x_m": float(d["x_m"]), "t_s": float(d["t_s"]),
+                       "wheelset": d["wheelset"], "wheel": d["wheel"],
+                       "message": f"derailed: the flange tip passed the rail's crown at x = "
+                                  f"{d['x_m']:.2f} m (t = {d['t_s']:.3f} s), wheelset "
+                                  f"{d['wheelset']}, {d['wheel']} wheel; the simulation "
+                                  "stopped there"})
     events.sort(key=lambda e: e["t_s"])
     return events
 

@@ -67,6 +67,16 @@ CURVE_FIELDS = {
 }
 
 
+#: histories of a case on the climb contact (contact.model: climb, docs/climb.md), per wheel:
+#: name -> (unit, description)
+CLIMB_FIELDS = {
+    "lift": ("m", "rise of the wheel's tread-datum point above its rail since the static "
+             "state"),
+    "contact_angle": ("rad", "the wheel's largest contact angle among its loaded contact "
+                      "points (track plane, roll included)"),
+}
+
+
 @dataclass(frozen=True, eq=False)
 class Histories:
     """The histories of one simulated case, in SI units (N, m, s, rad): what the integration
@@ -121,6 +131,9 @@ class Histories:
         if case.track.alignment is not None:  # the design geometry under each wheelset
             for name in CURVE_FIELDS:
                 histories[name] = np.asarray(hist[name], float)
+        if getattr(case.contact, "model", "conicity") == "climb":
+            for name in CLIMB_FIELDS:
+                histories[name] = np.asarray(hist[name], float)
         x = np.asarray(hist["s"][:, 0], float)
         return cls(case=case, t=np.asarray(t, float), x=x, coordinates=X[:, :nf],
                    coordinate_names=list(vehicle.free_labels), velocities=X[:, nf:],
@@ -152,6 +165,11 @@ class Histories:
             if hname in self.histories:
                 for i, ws in enumerate(self.wheelsets):
                     cols[f"{ws}.{hname}_{unit}"] = self.histories[hname][:, i]
+        for hname, (unit, _) in CLIMB_FIELDS.items():  # contact.model: climb only
+            if hname in self.histories:
+                for i, ws in enumerate(self.wheelsets):
+                    for j, side in enumerate(WHEELS):
+                        cols[f"{ws}.{side}.{hname}_{unit}"] = self.histories[hname][:, i, j]
         for j, side in enumerate(WHEELS):
             cols[f"rail_{side}.lateral_at_leading_m"] = self.histories["rail_lateral"][:, 0, j]
             cols[f"rail_{side}.vertical_at_leading_m"] = self.histories["rail_vertical"][:, 0, j]

@@ -38,7 +38,17 @@ def _as_case(case):
 
 
 def _vehicle_key(case) -> str:
-    return json.dumps(equations_vehicle(case).model_dump(mode="json"), sort_keys=True)
+    return json.dumps([equations_vehicle(case).model_dump(mode="json"), _climb(case)],
+                      sort_keys=True)
+
+
+def _climb(case) -> bool:
+    """The case's wheelsets are free vertically and in roll (contact.model: climb)."""
+    return getattr(case.contact, "model", "conicity") == "climb"
+
+
+def _assemble(case) -> VehicleModel:
+    return assemble(equations_vehicle(case), free_wheelsets=_climb(case))
 
 
 def _excitation(cases):
@@ -151,7 +161,7 @@ def simulate_batch(cases: Sequence, *, progress=None) -> list[Result]:
     keys = [_vehicle_key(c) for c in cases]
     for i, (c, key) in enumerate(zip(cases, keys, strict=True)):
         if key not in vehicles:
-            vehicles[key] = assemble(equations_vehicle(c))
+            vehicles[key] = _assemble(c)
         s = c.solver
         g = (tuple(vehicles[key].free_labels), s.method, s.rtol, s.atol, s.max_step,
              s.fixed_step, s.output_step, c.speed > 0)
@@ -291,10 +301,17 @@ def build_model(cases, vehicles=None) -> BatchedModel:
         for c in cases:
             key = _vehicle_key(c)
             if key not in assembled:
-                assembled[key] = assemble(equations_vehicle(c))
+                assembled[key] = _assemble(c)
         vehicles = [assembled[_vehicle_key(c)] for c in cases]
     shared = all(v is vehicles[0] for v in vehicles)
-    return BatchedModel(vehicles[0] if shared else list(vehicles), _params(cases))
+    params = _params(cases)
+    if any(_climb(c) for c in cases):
+        import dataclasses
+
+        from railforce.climb.vehicle import climb_arrays
+
+        params = dataclasses.replace(params, climb=climb_arrays(cases, list(vehicles)))
+    return BatchedModel(vehicles[0] if shared else list(vehicles), params)
 
 
 def _check_window(case, vehicle, t_end):
@@ -363,6 +380,14 @@ def _integrate_group(cases, vehicles, progress) -> list[Result]:
                       wall_time_s=res.wall_time, output_step_s=s.output_step)
         if s.method == "dopri5":
             solver.update(min_step_s=float(h_min), max_step_taken_s=float(h_max))
+        if i in res.derailed:  # contact.model: climb: the run ends where a wheel derailed
+            d = res.derailed[i]
+            n_i = min(n_i, d["outputs"])
+            hist = {k: a[:n_i] for k, a in hist.items()}
+            ws = v.wheelsets[d["wheelset"]]
+            solver["derailed"] = {
+                "t_s": d["t_s"], "x_m": float(c.speed * d["t_s"] - v.ws_lag[d["wheelset"]]),
+                "wheelset": ws, "wheel": ("left", "right")[d["side"]]}
         out.append(Result.from_histories(c, v, t_out[:n_i], res.X[:n_i, i], hist, solver,
                                          x0))
     return out
@@ -445,6 +470,11 @@ def _static_result(case, vehicle) -> Result:
     """
     from railforce.contact.creep import CreepParameters
 
+    if _climb(case):
+        raise CaseError([Problem(str(getattr(case, "source", None) or "the case"), None,
+                                 "contact.model", (
+            "contact.model: climb simulates a running vehicle: at speed 0 use model: profile "
+            "(the car at rest), or give a speed above 0"))])
     t_end = _duration(case)
     params = _params([case])
     state = static_state(case, vehicle, params.excitation)

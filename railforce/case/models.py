@@ -1400,7 +1400,7 @@ class Contact(_Strict):
         "Wheel and rail profiles, rail inclination, gauge, back-to-back distance and wheel "
         "radii for the profile contact geometry (docs/profiles.md); the dynamics use them "
         "with model: profile."))
-    model: Literal["conicity", "profile"] = Field(
+    model: Literal["conicity", "profile", "climb"] = Field(
         "conicity", exclude_if=lambda v: v == "conicity", description=(
             "conicity: the reference article's wheel, a tread and a flange-side conicity with "
             "an elastic flange (Eq. (14)-(17)); profile: contact from the wheel and rail "
@@ -1410,7 +1410,10 @@ class Contact(_Strict):
             "(docs/model.md, 'Profile contact'). A case that does not choose gets profile "
             "contact (and the profiles of its gauge when it names none), unless its "
             "creep_law is paper or its model is article: those get conicity (docs/"
-            "case-format.md, 'The contact model a case gets')."))
+            "case-format.md, 'The contact model a case gets'). climb: the wheelsets free "
+            "vertically and in roll on elastic contact found on the profiles at every step, "
+            "so that a wheel can climb its flange; the run stops with a 'derailed' event when "
+            "a flange tip passes its rail's crown (docs/climb.md, 'In the vehicle model')."))
 
     # written into the resolved case (and its hash) only when not the default, so that the
     # hash of every case written before 0.7.0 stays what it was
@@ -1424,13 +1427,15 @@ class Contact(_Strict):
 
     @model_validator(mode="after")
     def _check_profile_model(self) -> Contact:
-        if self.model == "profile":
+        if self.model in ("profile", "climb"):
             bad = []
             if self.profiles is None:
-                bad.append((("profiles",), "model: profile needs the wheel and rail profiles "
+                bad.append((("profiles",), f"model: {self.model} needs the wheel and rail "
+                            "profiles "
                             "(contact.profiles: wheel, rail, ...; docs/profiles.md)"))
             if self.creep_law != "kalker":
-                bad.append((("creep_law",), f"model: profile computes Kalker's coefficients "
+                bad.append((("creep_law",), f"model: {self.model} computes Kalker's "
+                            f"coefficients "
                             f"at each contact point: creep_law must be kalker, not "
                             f"{self.creep_law!r}"))
             if bad:

@@ -313,9 +313,9 @@ def side_contact(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
     The wheelset of ``railforce climb``: fixed yaw ``prm[4]``, no yaw rate, rails at rest
     (:func:`wheel_forces` is the physics)."""
     fy, fz, mx, my, mz, en = wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu,
-                                          P_datum, P_radius, hz, prm, side, prm[4], q[0],
-                                          q[1], q[2], q[3], qd[0], qd[1], qd[2], 0.0, gbuf,
-                                          rec)
+                                          P_datum, P_radius, hz, prm, side, prm[4], prm[4],
+                                          q[0], q[1], q[2], q[3], qd[0], qd[1], qd[2], 0.0,
+                                          0.0, 0.0, gbuf, rec)
     cy, sy_ = math.cos(prm[4]), math.sin(prm[4])
     cph, sph = math.cos(q[2]), math.sin(q[2])
     return fy, fz, mx, -sy_ * mx + cy * cph * my + cy * sph * mz, en
@@ -323,15 +323,21 @@ def side_contact(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
 
 @jit
 def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_radius, hz,
-                 prm, side, yaw, y, z, phi, om, yd, zd, phid, psid, gbuf, rec):
+                 prm, side, yaw, lead_yaw, y, z, phi, om, yd, zd, phid, psid, ryd, rzd, gbuf,
+                 rec):
     """Contact forces of one wheel on its rail, the one implementation of the elastic profile
     contact (``railforce climb`` and the vehicle's ``contact.model: climb``).
 
     ``y, z, phi``: the wheelset's lateral position, centre height and roll relative to this
     wheel's rail (the rail's own lateral and vertical displacement taken off), ``yd, zd,
-    phid`` their rates relative to the rail; ``om`` the spin, ``yaw`` the wheelset's yaw
-    [rad] and ``psid`` its yaw rate [rad/s] (relative to the track's frame: the creepages are
-    velocities relative to the rail). Returns ``(F_y, F_z, M_x, M_y, M_z, elastic energy)``
+    phid`` their rates in space; ``om`` the spin, ``yaw`` the wheelset's yaw in space [rad]
+    and ``psid`` its yaw rate [rad/s]: the creepages are the wheel's material velocity at the
+    contact (the rail is at rest: an irregularity is a stationary shape of the rail, its
+    material does not move with ``v eta'``). ``lead_yaw``: the wheelset's yaw relative to
+    the rail's direction under it (``yaw - eta'``), which places the contact points ahead of
+    or behind the axle; ``ryd, rzd``: the rail's apparent lateral and vertical velocity under
+    the moving wheelset (``v eta'``), which the normal damping's rate of approach takes off.
+    Returns ``(F_y, F_z, M_x, M_y, M_z, elastic energy)``
     on the wheelset: forces in track axes, moments about its centre; fills ``rec``
     (MAX_POINTS x N_REC) with its contact regions (the deepest MAX_POINTS)."""
     sgn = 1.0 if side == 0 else -1.0
@@ -354,6 +360,7 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
             gbuf[i] = zw + z - P_rail[side, _R_Z, i]
     v = prm[3]
     cy, sy_ = math.cos(yaw), math.sin(yaw)
+    sl = math.sin(lead_yaw)
     cph, sph = math.cos(phi), math.sin(phi)
     # angular velocity: roll rate about x, spin about the axle e_a = Rx(phi) Rz(yaw) e_y
     eax, eay, eaz = -sy_, cy * cph, cy * sph
@@ -416,7 +423,7 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
             be = _lin(Wk, _W_BE, w0, hw, nw, ye)
             yw = _lin(Wk, _W_YW, w0, hw, nw, ye)
             slope_p = _lin(Wk, _W_SLOPE_P, w0, hw, nw, ye)
-            xc = sgn * sy_ * (rr * slope_p - (datum + yw))
+            xc = sgn * sl * (rr * slope_p - (datum + yw))
             py0 = sgn * (datum + ye)
             py = py0 * cph - be * sph
             pz = py0 * sph + be * cph
@@ -424,7 +431,7 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
             vz = zd + (wx * py - wy * xc)
             sd = math.sin(delta)
             ny, nz = -sgn * sd, cd
-            rate = -(vy * ny + vz * nz)
+            rate = -((vy - ryd) * ny + (vz - rzd) * nz)
             qn = qv / cd * (1.0 + prm[11] * rate)
             if qn < 0.0:
                 qn = 0.0
@@ -472,7 +479,7 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
             rr = _lin(Wk, _W_R, w0, hw, nw, ye)
             rrc = rr
             slope_p = _lin(Wk, _W_SLOPE_P, w0, hw, nw, ye)
-            xc = sgn * sy_ * (rr * slope_p - (datum + yw))
+            xc = sgn * sl * (rr * slope_p - (datum + yw))
             py0 = sgn * (datum + ye)
             px = xc
             py = py0 * cph - be * sph

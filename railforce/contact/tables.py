@@ -114,6 +114,11 @@ class ProfileTables:
         return np.array([np.interp(w, x, t[:, k]) for k in range(t.shape[1])])
 
 
+#: The contact models that read the wheel and rail profiles: ``profile`` (these tables in the
+#: dynamics) and ``climb`` (elastic contact on the profiles at every step, docs/climb.md; its
+#: criteria and events read these tables' flange angle and reach as profile contact does).
+PROFILE_MODELS = ("profile", "climb")
+
 #: Kalker's table ends at a/b = 10; beyond it (slender flange ellipses) C11 and C22 are
 #: extended by the power law of the table's last interval, a/b 8 to 10 (an extrapolation,
 #: not Kalker's values; docs/model.md §4.2).
@@ -407,7 +412,7 @@ def tables_for_cases(cases) -> ProfileTables | None:
     from railforce.contact.profile_geometry import wheel_on_rail
     from railforce.contact.profiles import resolve_profiles, wheel_dimensions
 
-    if not any(getattr(c.contact, "model", "conicity") == "profile" for c in cases):
+    if not any(getattr(c.contact, "model", "conicity") in PROFILE_MODELS for c in cases):
         return None
     wheelsets = None
     tables: list[np.ndarray] = []
@@ -420,7 +425,7 @@ def tables_for_cases(cases) -> ProfileTables | None:
             wheelsets = case.vehicle.wheelsets
             index = np.full((len(cases), len(wheelsets), 2), -1, np.int64)
             half = np.zeros((len(cases), len(wheelsets)))
-        if getattr(case.contact, "model", "conicity") != "profile":
+        if getattr(case.contact, "model", "conicity") not in PROFILE_MODELS:
             continue
         ps = resolve_profiles(case)
         r0 = float(case.vehicle.wheel.radius.value)
@@ -493,7 +498,7 @@ def _flange_tables(cases, index, tables, keys_of):
     digest = hashlib.sha256(Path(fastsim.__file__).read_bytes()
                             + _SOURCE_DIGEST.encode()).hexdigest()[:16]
     for n, case in enumerate(cases):
-        if (getattr(case.contact, "model", "conicity") != "profile"
+        if (getattr(case.contact, "model", "conicity") not in PROFILE_MODELS
                 or getattr(case.contact, "flange_creep", "fastsim") != "fastsim"):
             continue
         mu = float(case.contact.friction_flange)
@@ -533,7 +538,7 @@ def flange_angle(case) -> float:
     conicity model; with profile contact the smallest over its wheels of the flange's contact
     angle where it touches the rail (a flatter flange climbs at a lower Y/Q, so the
     smallest is the cautious one)."""
-    if getattr(case.contact, "model", "conicity") != "profile":
+    if getattr(case.contact, "model", "conicity") not in PROFILE_MODELS:
         return float(case.vehicle.wheel.flange_angle.value)
     tables = tables_for_cases([case])
     return float(tables.touch[tables.index[0], 1].min())
@@ -544,7 +549,7 @@ def flange_reach(case):
     contact: where its table's flange first touches the rail (the outward displacement
     ``w_fc``) and the depth of its profile's flange tip below the tread datum; None on the
     conicity model (the case's ``track.flange_clearance`` and ``wheel.flange_height``)."""
-    if getattr(case.contact, "model", "conicity") != "profile":
+    if getattr(case.contact, "model", "conicity") not in PROFILE_MODELS:
         return None
     tables = tables_for_cases([case])
     facts = tables.touch[tables.index[0]]  # (nws, 2, 3)

@@ -48,7 +48,14 @@ from railforce.solver.integrators import (
     integrate,
 )
 from railforce.solver.model import _NO_OUTS, BatchedModel, BatchParameters
-from railforce.solver.rhs import PEAK_FIELDS, batch_eval, case_eval, peak_values, scratch
+from railforce.solver.rhs import (
+    _CSET,
+    PEAK_FIELDS,
+    batch_eval,
+    case_eval,
+    peak_values,
+    scratch,
+)
 
 njit = _jit  # railforce's compile options (railforce._jit.jit)
 
@@ -172,6 +179,31 @@ def _record(k, k0, t, cases, X, P, store, peaks, t_start, sc):
                     pk[5, i, j] = -outs[5, i, j]
 
 
+#: status of a group whose case derailed (contact.model: climb): not an error, the run ends
+DERAILED = 3
+
+
+@njit
+def _derailed(cases, t, X, P, sc, stats, k, tmp):
+    """Index (in the group) of the first case on the climb contact in which a flange tip is
+    above its rail's crown at ``t``, -1 if none; the wheelset, the side and the output index
+    ``k`` being integrated toward go to ``stats[8:11]``. (Through _group_rhs, one case at a
+    time: no other inlined copy of the kernel.)"""
+    margin = sc[15]
+    for g in range(cases.size):
+        if P.wsp[cases[g], 0, _CSET] < 0.0:
+            continue
+        _group_rhs(cases[g:g + 1], t, X[g:g + 1], P, tmp, sc)
+        for i in range(P.nws):
+            for j in range(2):
+                if margin[i, j] > 0.0:
+                    stats[8] = i
+                    stats[9] = j
+                    stats[10] = k
+                    return g
+    return -1
+
+
 @njit
 def _fail(stats, state, code, case, t, h):
     stats[5] = code
@@ -244,6 +276,9 @@ def _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit
                 bad = _bad_case(X, limit)
                 if bad >= 0:
                     return _fail(stats, state, 1, bad, t, h)
+                bad = _derailed(cases, t, X, P, sc, stats, k, Xi[:1])
+                if bad >= 0:
+                    return _fail(stats, state, DERAILED, bad, t, h)
                 factor = min(5.0, 0.9 * err**-0.2) if err > 0 else 5.0
                 if not last:
                     h = h_try * factor
@@ -300,6 +335,9 @@ def _rk4_chunk(cases, t_out, k0, k1, X, K, state, h0, limit, P, store, peaks, t_
                 bad = _bad_case(X, limit)
                 if bad >= 0:
                     return _fail(stats, state, 1, bad, t, 0.0)
+                bad = _derailed(cases, t, X, P, sc, stats, k, Xs[:1])
+                if bad >= 0:
+                    return _fail(stats, state, DERAILED, bad, t, 0.0)
             t = t_out[k]
         _record(k, k0, t, cases, X, P, store, peaks, t_start, sc)
     state[0] = t
@@ -376,6 +414,10 @@ class FastIntegrationResult(IntegrationResult):
 
     X_final: np.ndarray | None = None
     summary: PeakSummary | None = None
+    #: case index -> where a flange tip passed its rail's crown (contact.model: climb): time
+    #: ``t_s``, ``wheelset`` (running order) and ``side`` (0 left, 1 right), and ``outputs``
+    #: the number of output times reached before (the states after are NaN)
+    derailed: dict = field(default_factory=dict)
     groups: list = field(default_factory=list)
     group_stats: np.ndarray | None = None
 
@@ -472,7 +514,7 @@ class FastBatchedModel:
         out = np.empty((n_out, n, ns)) if store_states else None
         peaks = _new_peaks(n if want_summary else 0, self.nws)
         X_final = np.empty((n, ns))
-        stats = np.zeros((len(groups), 8))
+        stats = np.zeros((len(groups), 11))
         stats[:, 3] = np.inf
         P = self._packed
         wall = time.perf_counter()
@@ -498,6 +540,8 @@ class FastBatchedModel:
                                           P, store, pk, ts, st)
                 if store_states:
                     out[k0:k1, idx] = store
+                if status == DERAILED and store_states:  # the outputs not reached
+                    out[int(st[10]):, idx] = np.nan
                 if status:
                     return status
                 if on_output is not None:
@@ -518,10 +562,17 @@ class FastBatchedModel:
         else:
             status = {g: run(g) for g in range(len(groups))}
         wall = time.perf_counter() - wall
+        derailed = {}
         for gi in range(len(groups)):
-            if status[gi]:
+            if status[gi] == DERAILED:  # a result, not an error: the run ends there
+                st = stats[gi]
+                derailed[int(groups[gi][int(st[6])])] = dict(
+                    t_s=float(st[7]), wheelset=int(st[8]), side=int(st[9]),
+                    outputs=int(st[10]))
+            elif status[gi]:
                 self._raise(status[gi], groups[gi], stats[gi], divergence_limit, position)
         res = FastIntegrationResult(t_out, out, {}, X_final=X_final, groups=groups)
+        res.derailed = derailed
         res.group_stats = np.column_stack([stats[:, :5], [g.size for g in groups]])
         res.steps = int(stats[:, 0].sum())
         res.rejected = int(stats[:, 1].sum())

@@ -62,6 +62,7 @@ class BatchParameters:
     contact_tables : the profile contact's tables of every wheel
         (:class:`railforce.contact.tables.ProfileTables`); None: every case on the conicity
         model
+    climb : the elastic profile contact of contact.model: climb, or None
     """
 
     speed: np.ndarray
@@ -72,6 +73,9 @@ class BatchParameters:
     excitation: SinusoidSet
     design: DesignTrack | None = None
     contact_tables: ProfileTables | None = None
+    #: the climb contact of every case (:class:`railforce.climb.vehicle.ClimbArrays`;
+    #: contact.model: climb, the vehicles assembled with free wheelsets); None: none
+    climb: object | None = None
 
     @property
     def n_cases(self) -> int:

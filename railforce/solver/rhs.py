@@ -26,12 +26,16 @@ from collections import namedtuple
 import numpy as np
 
 from railforce._jit import jit, jit_leaf
+from railforce.climb.model import MAX_POINTS, N_REC
+from railforce.climb.vehicle import N_META, N_PRM, wheelset_climb
 from railforce.contact.tables import TABLE_FIELDS
 from railforce.contact.wheel import (
     DAMPING_RAMP,
     ROOT_WIDTH,
+    W_CONTACT_ANGLE,
     W_DIRECTING,
     W_LATERAL,
+    W_LIFT,
     W_WHEEL_LOAD,
     WHEEL_FIELDS,
     wheelset_contact,
@@ -53,12 +57,18 @@ __all__ = ["PEAK_FIELDS", "WHEELSET_FIELDS", "Packed", "batch_eval", "histories"
 # per-wheelset parameters (last axis of Packed.wsp)
 # (then: each wheel's table of the profile contact, -1 for the conicity model; each wheel's
 # flange FASTSIM table, -1 for none)
+# (then the climb contact, contact.model: climb: the wheelset's wheel-rail pair, -1 none; its
+# static centre height, roll and rolling radius; the indices of its z and phi in the free
+# vector; the static contact force and roll moment)
 (_LAG, _MW, _JX, _R0, _L0, _NT, _NF, _SING1, _TANG1, _Q0L, _Q0R, _CX, _CY, _TL, _TR, _FL,
- _FR) = range(17)
+ _FR, _CSET, _Z0, _PHI0, _RS, _IZ, _IPH, _FZ0, _MX0) = range(25)
+_NWSP = 25
 # per-case parameters (last axis of Packed.cp); then three for curved track, then the
 # flange's friction and the grid of the profile contact's tables
 (_V, _KEXP, _SAT, _MU, _CLRL, _CLRR, _KRAIL, _CRAIL, _CURVED, _LAGREF, _DSG0, _MUF, _TW0,
  _TDW) = range(14)
+_CLP = 14  # cp[:, _CLP:] the climb contact's parameter row (railforce.climb.model._params)
+_NCP = _CLP + N_PRM
 # per-body parameters (last axis of Packed.bodies) and index rows (axis 0 of Packed.bidx)
 _BLAG, _BH, _BM, _BJX, _BJZ = range(5)
 _IY, _IPHI, _IPSI, _PPHI, _IWS = range(5)
@@ -81,7 +91,8 @@ Packed = namedtuple(
     "Packed",
     "nf nws af_ptr af_col af_val ap_ptr ap_col ap_val minv wsp cp ws_y ws_psi "
     "sin_ptr sin_ch sin smp_s0 smp_ds smp_val smp_curv ffk ffc root_width ramp "
-    "load_tol load_passes nb bodies bidx dsg_ds dsg_val dsg_curv tab ftab",
+    "load_tol load_passes nb bodies bidx dsg_ds dsg_val dsg_curv tab ftab "
+    "clw clr clm cln clh",
 )
 # A namedtuple of arrays is passed by value, member by member: every field costs on every call
 # of case_eval (23 more fields cost 0.8 us of a 3 us right-hand side), so the curved track adds
@@ -113,7 +124,7 @@ def pack(model, load_tolerance: float, load_passes: int) -> Packed:
                                   per_vehicle(model.A_free_el, 2))
     ap_ptr, ap_col, ap_val = _csr(per_vehicle(model.A_pres, 2),
                                   per_vehicle(model.A_pres_el, 2))
-    wsp = np.empty((n, nws, 17))
+    wsp = np.empty((n, nws, _NWSP))
     for k, a in ((_LAG, model.lag), (_MW, model.m_w), (_JX, model.jx_w), (_R0, model.r0),
                  (_L0, model.l0), (_NT, model.n_t), (_NF, model.n_f), (_SING1, model.sin_g1),
                  (_TANG1, model.tan_g1), (_Q0L, model.q0[..., 0]), (_Q0R, model.q0[..., 1]),
@@ -144,7 +155,25 @@ def pack(model, load_tolerance: float, load_passes: int) -> Packed:
         if tables.half_distance is not None:  # the profiles' lever arm of the contact
             wsp[..., _L0] = np.where(np.isfinite(tables.half_distance),
                                      tables.half_distance, wsp[..., _L0])
-    cp = np.zeros((n, 14))
+    cp = np.zeros((n, _NCP))
+    climb = getattr(p, "climb", None)
+    wsp[..., _CSET] = -1.0
+    if climb is None:
+        clw = np.zeros((1, 2, 6, 1))
+        clr = np.zeros((1, 2, 3, 1))
+        clm = np.zeros((1, N_META, 2))
+        cln = np.ones((1, 2, 2), np.int64)
+        clh = np.zeros((1, 7, 2))
+    else:  # contact.model: climb (railforce.climb.vehicle)
+        veh0 = model.vehicle
+        clw, clr, clm = climb.wheel, climb.rail, climb.meta
+        cln, clh = climb.sizes, climb.hertz
+        cp[:, _CLP:] = climb.params
+        for k, a in ((_CSET, climb.pair), (_Z0, climb.z0), (_PHI0, climb.phi0),
+                     (_RS, climb.r_static), (_FZ0, climb.fz0), (_MX0, climb.mx0)):
+            wsp[..., k] = a
+        wsp[..., _IZ] = np.broadcast_to(np.asarray(veh0.ws_z, float), (n, nws))
+        wsp[..., _IPH] = np.broadcast_to(np.asarray(veh0.ws_phi, float), (n, nws))
     cp[:, _MUF] = p.creep.friction_flange
     if tables is not None:
         cp[:, _TW0] = tables.w0
@@ -204,6 +233,9 @@ def pack(model, load_tolerance: float, load_passes: int) -> Packed:
         per_vehicle(model.ff_k, 2), per_vehicle(model.ff_c, 2), ROOT_WIDTH, DAMPING_RAMP,
         float(load_tolerance), int(load_passes), nb, bodies, np.ascontiguousarray(idx),
         dsg_ds, dsg_val, dsg_curv, tab, ftab,
+        np.ascontiguousarray(clw, float), np.ascontiguousarray(clr, float),
+        np.ascontiguousarray(clm, float), np.ascontiguousarray(cln, np.int64),
+        np.ascontiguousarray(clh, float),
     )
 
 
@@ -219,7 +251,10 @@ def scratch(P):
             # reference point (value, d/ds, d2/ds2 of each channel), and per wheelset
             # curvature, d2(cant angle)/ds2, widening, d(widening)/ds, cant angle; track positions
             np.zeros(2 * P.nf + 4 * nws), np.zeros(P.nf), np.zeros((3, P.nb + 1, 5)),
-            np.zeros((5, nws)), np.zeros(max(nws, P.nb + 1)))
+            np.zeros((5, nws)), np.zeros(max(nws, P.nb + 1)),
+            # the climb contact: the gap on a rail's grid, each wheel's contact regions, each
+            # wheel's flange tip height above its rail's crown (the derailed test)
+            np.empty(P.clr.shape[3]), np.zeros((2, MAX_POINTS, N_REC)), np.zeros((nws, 2)))
 
 
 @jit_leaf
@@ -311,7 +346,9 @@ def case_eval(c, t, x, P, sc, full):
     force (stiffness part, total), sum(Y) and the track position of each wheelset.
     """
     nf, nws = P.nf, P.nws
-    eta, vel, acc, big, fpres, qdd, wout, wsout, tbig, fcurve, dsg, wsd, pos = sc
+    eta, vel, acc, big, fpres, qdd, wout, wsout, tbig, fcurve, dsg, wsd, pos, cgap, crec, \
+        margin = sc
+    npres = P.ap_ptr.size - 1  # 2 nws, or 0 with free wheelsets (contact.model: climb)
     iv = c if P.af_val.shape[0] > 1 else 0
     v = P.cp[c, _V]
     curved = P.cp[c, _CURVED] != 0.0
@@ -353,8 +390,17 @@ def case_eval(c, t, x, P, sc, full):
     # roll (z_L - z_R) / (2 S), and their rates
     for j in range(2 * nf):
         big[j] = x[j]
+    # (with free wheelsets nothing is prescribed: the slots hold the wheelset's own z and phi,
+    # for the outputs only)
     for i in range(nws):
         l0 = P.wsp[c, i, _L0]
+        if npres == 0:
+            iz, iph = int(P.wsp[c, i, _IZ]), int(P.wsp[c, i, _IPH])
+            big[2 * nf + 2 * i] = x[iz]
+            big[2 * nf + 2 * i + 1] = x[iph]
+            big[2 * nf + 2 * nws + 2 * i] = x[nf + iz]
+            big[2 * nf + 2 * nws + 2 * i + 1] = x[nf + iph]
+            continue
         big[2 * nf + 2 * i] = 0.5 * (eta[i, 2] + eta[i, 3])
         big[2 * nf + 2 * i + 1] = (eta[i, 2] - eta[i, 3]) / (2.0 * l0)
         big[2 * nf + 2 * nws + 2 * i] = 0.5 * (vel[i, 2] + vel[i, 3])
@@ -365,7 +411,7 @@ def case_eval(c, t, x, P, sc, full):
         for m in range(P.af_ptr[r], P.af_ptr[r + 1]):
             acc_r += P.af_val[iv, 0, m] * big[P.af_col[m]]
         qdd[r] = -acc_r
-    for r in range(2 * nws):
+    for r in range(npres):
         acc_r = 0.0
         for m in range(P.ap_ptr[r], P.ap_ptr[r + 1]):
             acc_r += P.ap_val[iv, 0, m] * big[P.ap_col[m]]
@@ -376,7 +422,7 @@ def case_eval(c, t, x, P, sc, full):
             for m in range(P.af_ptr[r], P.af_ptr[r + 1]):
                 acc_r += P.af_val[iv, 1, m] * tbig[P.af_col[m]]
             qdd[r] += fcurve[r] - acc_r
-        for r in range(2 * nws):
+        for r in range(npres):
             acc_r = 0.0
             for m in range(P.ap_ptr[r], P.ap_ptr[r + 1]):
                 acc_r += P.ap_val[iv, 1, m] * tbig[P.ap_col[m]]
@@ -388,6 +434,23 @@ def case_eval(c, t, x, P, sc, full):
         zdd = 0.5 * (acc[i, 2] + acc[i, 3])
         phidd = (acc[i, 2] - acc[i, 3]) / (2.0 * l0)
         iy, ipsi = P.ws_y[i], P.ws_psi[i]
+        cs = int(wp[_CSET])
+        if cs >= 0:  # contact.model: climb: the wheelset free on elastic profile contact
+            iz, iph = int(wp[_IZ]), int(wp[_IPH])
+            # the wheelset's yaw rate in space: its own, and the curve's frame (v kappa)
+            psid = x[nf + ipsi] + (v * wsd[0, i] if curved else 0.0)
+            f_y, f_z, m_x, m_z = wheelset_climb(
+                P.clw[cs], P.clr[cs], P.clm[cs], P.cln[cs], P.clh[cs], cp[_CLP:], x[iy],
+                wp[_Z0] + x[iz], wp[_PHI0] + x[iph], x[ipsi], x[nf + iy], x[nf + iz],
+                x[nf + iph], psid, v / wp[_RS], eta[i], vel[i], cgap, crec, wp[_Z0],
+                wp[_PHI0], wout, i, full, margin[i])
+            qdd[iy] += f_y
+            qdd[iz] += f_z - wp[_FZ0]  # the static loads balance gravity and the preloads
+            qdd[iph] += m_x - wp[_MX0]
+            qdd[ipsi] += m_z
+            if full:
+                wsout[i, _SUMY] = f_y
+            continue
         q_sum = wp[_MW] * zdd - fpres[2 * i]  # vertical equilibrium: dynamic Q_L + Q_R
         roll_load = wp[_JX] * phidd - fpres[2 * i + 1]  # roll equilibrium without contact
         kappa = 0.0
@@ -405,11 +468,13 @@ def case_eval(c, t, x, P, sc, full):
         qdd[ipsi] += m_z
         if full:
             wsout[i, _SUMY] = sum_y
+            for j in range(2):  # the climb contact's outputs only
+                wout[i, W_LIFT, j] = math.nan
+                wout[i, W_CONTACT_ANGLE, j] = math.nan
     for r in range(nf):
         qdd[r] = qdd[r] * P.minv[iv, r]
     if full:
         # frame force, Eq. (3): rows on [q, qp] (stiffness) and [q', qp'] (dampers)
-        npres = 2 * nws
         for i in range(nws):
             a = 0.0
             b = 0.0

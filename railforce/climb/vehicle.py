@@ -1,0 +1,329 @@
+"""The vehicle's wheelsets on elastic profile contact: ``contact.model: climb`` (docs/climb.md,
+"In the vehicle model").
+
+Each wheelset's lateral position, vertical position, roll and yaw are free coordinates of the
+vehicle (:func:`railforce.vehicle.assemble` with ``free_wheelsets=True``: the primary
+suspension couples the vertical and roll motion through the assembled matrices). Each wheel's
+contact with its rail is :func:`railforce.climb.model.wheel_forces`, the one implementation
+of the elastic contact of ``railforce climb``: every penetrated region of the wheel's section
+over its rail a contact point with Hertz's line load, Hunt and Crossley's damping and
+FASTSIM's (or Polach's) creep forces with spin, found on the profiles at every evaluation.
+The rail's lateral and vertical displacement under the wheelset (the track's irregularities)
+are taken off the wheelset's position and velocity, so that the contact sees the wheel
+relative to its rail.
+
+What this module adds to that function: the arrays of every wheelset's wheel-rail pair for
+the compiled right-hand side (:func:`climb_arrays`), the static state about which the vehicle's
+coordinates are counted (:func:`static_position`: the centre height and roll at which the
+wheels carry the vehicle's static wheel loads), and the per-wheelset call of the right-hand
+side (:func:`wheelset_climb`) with the per-wheel outputs and each flange tip's height above
+its rail's crown (the derailed test).
+
+Assumptions (docs/climb.md lists them with their sizes):
+
+- the spin is prescribed, ``Omega = v / r_s`` with ``r_s`` the mean rolling radius of the two
+  wheels' tread contacts in the static state (no traction or braking torque, and no spin
+  degree of freedom: its mode, ``f11 r^2 / (J_y v)``, is far faster than the vehicle's, and
+  the table model prescribes it too);
+- the wheel's section is the yaw-free one (its silhouette at yaw 0): the yaw enters the
+  creepages (the rotation axis), the contact point's lead ``x_c`` at first order and the yaw
+  rate; the silhouette's own change with the yaw is of second order (0.1 mm at 10 mrad on a
+  70 deg flank) and is left out;
+- the rails are rigid in the contact (the table model's lateral rail stiffness and damping
+  are not used): the flange's contact stiffness is Hertz's.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from railforce._jit import jit
+from railforce.climb.model import MAX_POINTS, N_REC, ClimbSetup, prepare, wheel_forces
+from railforce.contact.wheel import (
+    W_CONTACT_ANGLE,
+    W_CREEP_COEFFICIENT,
+    W_CREEP_LATERAL,
+    W_CREEP_LONGITUDINAL,
+    W_DIRECTING,
+    W_FLANGE_CONTACT,
+    W_FLANGE_HORIZONTAL,
+    W_LATERAL,
+    W_LIFT,
+    W_OUTWARD,
+    W_RADIUS_INCREMENT,
+    W_TREAD_LOAD,
+    W_WHEEL_LOAD,
+    WHEEL_FIELDS,
+)
+
+__all__ = ["ClimbArrays", "climb_arrays", "static_position", "wheelset_climb", "N_META",
+           "N_PRM"]
+
+#: rows of ClimbArrays.meta (each per side): the silhouette's first lateral, the rail grid's
+#: first u, the tread datum's u, the nominal radius, the two grid steps, the flange tip's
+#: silhouette lateral and height, the rail's crown height
+(_M_W0, _M_U0, _M_DATUM, _M_R, _M_HW, _M_HU, _M_TIPY, _M_TIPB, _M_CROWN) = range(9)
+N_META = 9
+#: the length of a case's parameter row (railforce.climb.model._params)
+N_PRM = 17
+#: a contact region counts as the flange's above this contact angle [rad] (as railforce climb)
+FLANGE_ANGLE = ClimbSetup().flange_angle
+
+
+@dataclass
+class ClimbArrays:
+    """The climb contact of a batch: per wheel-rail pair ``k`` (one per distinct wheelset
+    setup) ``wheel`` (k, 2, 6, nw), ``rail`` (k, 2, 3, nu), ``meta`` (k, N_META, 2), ``sizes``
+    (k, 2, 2) (the silhouette's and the rail grid's point counts, per side), ``hertz`` (k, 7,
+    nh); per case ``params`` (n, N_PRM) (railforce.climb.model's parameter row); per case and
+    wheelset ``pair`` (n, nws) the pair's index, the static state ``z0``, ``phi0`` [m, rad],
+    the static rolling radius ``r_static`` [m] and the static contact forces ``fz0``, ``mx0``
+    (the vehicle's static wheel loads: their sum, and their roll moment ``l0 (Q_L - Q_R)``)."""
+
+    wheel: np.ndarray
+    rail: np.ndarray
+    meta: np.ndarray
+    sizes: np.ndarray
+    hertz: np.ndarray
+    params: np.ndarray
+    pair: np.ndarray
+    z0: np.ndarray
+    phi0: np.ndarray
+    r_static: np.ndarray
+    fz0: np.ndarray
+    mx0: np.ndarray
+
+
+@jit
+def wheelset_climb(W, R, meta, sizes, hz, prm, y, z, phi, psi, yd, zd, phid, psid, om, eta,
+                   vel, gbuf, rec, z0, phi0, out, row, full, margin):
+    """The contact forces of one wheelset on elastic profile contact: ``(F_y, F_z, M_x,
+    M_z)`` on it (track axes, about its centre). ``y, z, phi, psi`` and rates: the wheelset's
+    absolute position (its centre height ``z`` above the rails' origin level); ``om`` its
+    spin; ``eta``, ``vel`` (4,) the rails' lateral (left, right) and vertical (left, right)
+    displacements and velocities under it; ``z0``, ``phi0`` its static state (for the lift).
+    ``margin`` (2,) receives each wheel's flange tip height above its rail's crown [m]
+    (positive: derailed). With ``full`` the per-wheel outputs go to ``out[row]``.
+    The creepages take the wheelset's velocities in space (the rails are at rest, the
+    irregularity is their stationary shape); the rails' apparent velocities ``vel`` enter
+    the normal damping's rate of approach, and their slope ``vel / v`` the contact points'
+    lead (:func:`railforce.climb.model.wheel_forces`)."""
+    fy_t = 0.0
+    fz_t = 0.0
+    mx_t = 0.0
+    mz_t = 0.0
+    for side in range(2):
+        sgn = 1.0 if side == 0 else -1.0
+        yr = y - eta[side]
+        zr = z - eta[2 + side]
+        fy, fz, mx, my, mz, en = wheel_forces(
+            W, meta[_M_W0], meta[_M_HW, 0], sizes[0], R, meta[_M_U0], meta[_M_HU, 0],
+            sizes[1], meta[_M_DATUM], meta[_M_R], hz, prm, side, psi, psi - vel[side] / prm[3],
+            yr, zr, phi, om, yd, zd, phid, psid, vel[side], vel[2 + side], gbuf, rec[side])
+        fy_t += fy
+        fz_t += fz
+        mx_t += mx
+        mz_t += mz
+        ps = sgn * phi
+        datum = meta[_M_DATUM, side]
+        margin[side] = ((datum + meta[_M_TIPY, side]) * math.sin(ps)
+                        + meta[_M_TIPB, side] * math.cos(ps) + zr - meta[_M_CROWN, side])
+        if full:
+            r0 = meta[_M_R, side]
+            creep_lat = 0.0
+            creep_lon = 0.0
+            fl_n = 0.0
+            fl_h = 0.0
+            tread_fz = 0.0
+            tread_n = 0.0
+            rr_t = r0
+            angle = -math.inf
+            flag = 0.0
+            for k in range(rec.shape[1]):
+                r = rec[side, k]
+                if r[0] == 0.0:
+                    continue
+                creep_lat += r[14] * math.cos(r[1])
+                creep_lon += r[8]
+                if r[1] > prm[7]:
+                    fl_n += r[2]
+                    fl_h += r[2] * math.sin(r[1])
+                    flag = 1.0
+                else:
+                    tread_fz += r[4]
+                    if r[2] > tread_n:
+                        tread_n = r[2]
+                        rr_t = r[15]
+                if r[2] > 0.0 and r[1] > angle:
+                    angle = r[1]
+            ps0 = sgn * phi0
+            lift = ((zr + datum * math.sin(ps) - r0 * math.cos(ps))
+                    - (z0 + datum * math.sin(ps0) - r0 * math.cos(ps0)))
+            o = out[row]
+            o[W_CREEP_LATERAL, side] = creep_lat
+            o[W_CREEP_LONGITUDINAL, side] = creep_lon
+            o[W_CREEP_COEFFICIENT, side] = math.nan
+            o[W_FLANGE_HORIZONTAL, side] = fl_h
+            o[W_DIRECTING, side] = fl_n
+            o[W_FLANGE_CONTACT, side] = flag
+            o[W_WHEEL_LOAD, side] = fz
+            o[W_TREAD_LOAD, side] = tread_fz
+            o[W_LATERAL, side] = fy
+            o[W_OUTWARD, side] = sgn * yr
+            o[W_RADIUS_INCREMENT, side] = rr_t - r0 if tread_n > 0.0 else 0.0
+            o[W_LIFT, side] = lift
+            o[W_CONTACT_ANGLE, side] = angle if angle > -math.inf else math.nan
+    return fy_t, fz_t, mx_t, mz_t
+
+
+def _buffers(p):
+    return (np.empty(int(p.sizes[:, 1].max())), np.zeros((2, MAX_POINTS, N_REC)),
+            np.zeros((1, len(WHEEL_FIELDS), 2)), np.zeros(2))
+
+
+def _eval(arr: ClimbArrays, k, prm, z, phi, om, full=False, y=0.0, psi=0.0):
+    gbuf, rec, out, margin = _buffers(arr)
+    f = wheelset_climb(arr.wheel[k], arr.rail[k], arr.meta[k], arr.sizes[k], arr.hertz[k],
+                       prm, y, z, phi, psi, 0.0, 0.0, 0.0, 0.0, om, np.zeros(4),
+                       np.zeros(4), gbuf, rec, z, phi, out, 0, full, margin)
+    return np.array(f), out[0], rec
+
+
+def static_position(arr: ClimbArrays, k: int, prm, fz0: float, mx0: float, z_start: float,
+                    y: float = 0.0, om: float | None = None):
+    """Centre height and roll of pair ``k``'s wheelset, centred and square to the track, at
+    which its contact carries the vertical force ``fz0`` and the roll moment ``mx0`` (Newton
+    on the two, numerical Jacobian); and the mean rolling radius of its two tread contacts
+    there (``y``: shifted laterally by it; ``om``: at that spin, else v / r_s). Raises
+    ValueError when it does not converge."""
+    z, phi = float(z_start), 0.0
+    if om is not None:
+        z, phi = _newton(arr, k, prm, fz0, mx0, z, phi, om, y)
+        return z, phi, prm[3] / om
+    om = prm[3] / float(np.mean(arr.meta[k, _M_R]))
+    for _ in range(2):  # the spin v / r_s at the static contact's rolling radius r_s
+        z, phi = _newton(arr, k, prm, fz0, mx0, z, phi, om)
+        _, out, _ = _eval(arr, k, prm, z, phi, om, full=True)
+        r_s = float(np.mean(arr.meta[k, _M_R] + out[W_RADIUS_INCREMENT]))
+        om = prm[3] / r_s
+    z, phi = _newton(arr, k, prm, fz0, mx0, z, phi, om)
+    return z, phi, r_s
+
+
+def _newton(arr, k, prm, fz0, mx0, z, phi, om, y=0.0):
+    """Newton on the vertical force and the roll moment; the contact's forces are summed on
+    the rail's grid (50 um), so they carry a noise of ~1e-5 of the load that no step
+    removes: the best iterate is kept, and it must be within 1e-4 of the load."""
+    best = (math.inf, z, phi)
+    for _ in range(40):
+        f, _, _ = _eval(arr, k, prm, z, phi, om, y=y)
+        res = np.array([f[1] - fz0, f[2] - mx0])
+        err = float(np.max(np.abs(res)))
+        if err < best[0]:
+            best = (err, z, phi)
+        if err < 1e-7 * fz0:
+            break
+        jac = np.empty((2, 2))
+        for j, (dz, dp) in enumerate(((1e-8, 0.0), (0.0, 1e-8))):
+            g, _, _ = _eval(arr, k, prm, z + dz, phi + dp, om, y=y)
+            jac[:, j] = (np.array([g[1] - fz0, g[2] - mx0]) - res) / 1e-8
+        step = np.linalg.solve(jac, -res)
+        z += float(np.clip(step[0], -5e-5, 5e-5))
+        phi += float(np.clip(step[1], -5e-5, 5e-5))
+    if not best[0] < 1e-4 * fz0:
+        raise ValueError("the static state of the climb contact did not converge")
+    return best[1], best[2]
+
+
+def _pair_arrays(prepared):
+    """One wheel-rail pair of a :class:`railforce.climb.model.Prepared` as the rows of
+    :class:`ClimbArrays`."""
+    meta = np.zeros((N_META, 2))
+    meta[_M_W0] = prepared.w0
+    meta[_M_U0] = prepared.u0
+    meta[_M_DATUM] = prepared.datum
+    meta[_M_R] = prepared.radius
+    meta[_M_HW] = prepared.hw
+    meta[_M_HU] = prepared.hu
+    meta[_M_TIPY] = prepared.tip[:, 0]
+    meta[_M_TIPB] = prepared.tip[:, 1]
+    meta[_M_CROWN] = prepared.crown
+    sizes = np.array([prepared.nw, prepared.nu], np.int64)
+    return prepared.wheel, prepared.rail, meta, sizes, prepared.hertz
+
+
+def _setup_of(case) -> ClimbSetup:
+    c = case.contact
+    return ClimbSetup(
+        speed=float(case.speed), aoa=0.0, friction_tread=float(c.friction_tread),
+        friction_flange=float(c.friction_flange), young=float(c.hertz.young_modulus),
+        poisson=float(c.hertz.poisson_ratio), kalker_reduction=float(c.kalker_reduction),
+        creep="fastsim" if getattr(c, "flange_creep", "fastsim") == "fastsim" else "polach")
+
+
+def climb_arrays(cases, vehicles) -> ClimbArrays | None:
+    """The :class:`ClimbArrays` of a batch's cases (their assembled vehicles beside them), or
+    None when no case uses ``contact.model: climb``. Every case of a batch must then use it
+    (one vehicle topology: the free wheelsets)."""
+    from railforce.climb.model import _params
+    from railforce.contact.profile_geometry import contact_table
+    from railforce.contact.profiles import resolve_profiles
+
+    climb = [getattr(c.contact, "model", "conicity") == "climb" for c in cases]
+    if not any(climb):
+        return None
+    if not all(climb):
+        raise ValueError("contact.model: climb cannot share a batch with other contact models")
+    n = len(cases)
+    nws = vehicles[0].n_wheelsets
+    pairs: dict[str, int] = {}
+    rows = []
+    params = np.zeros((n, N_PRM))
+    pair = np.zeros((n, nws), np.int64)
+    z0, phi0, r_s = (np.zeros((n, nws)) for _ in range(3))
+    fz0, mx0 = np.zeros((n, nws)), np.zeros((n, nws))
+    for i, (case, veh) in enumerate(zip(cases, vehicles, strict=True)):
+        st = _setup_of(case)
+        params[i] = _params(st, 0.0)
+        ps = resolve_profiles(case)
+        extra = np.asarray([st.young, st.poisson], float).tobytes()
+        for a, ws in enumerate(veh.wheelsets):
+            setup = ps.setup(ws)
+            key = setup.key(extra)
+            if key not in pairs:
+                pairs[key] = len(rows)
+                rows.append(_pair_arrays(prepare(st, setup)))
+            pair[i, a] = pairs[key]
+            q = np.asarray(veh.static_wheel_load[a], float)
+            fz0[i, a] = q.sum()
+            mx0[i, a] = float(veh.contact_half_distance) * (q[0] - q[1])
+    nw = max(r[0].shape[2] for r in rows)
+    nu = max(r[1].shape[2] for r in rows)
+    nh = max(r[4].shape[1] for r in rows)
+    k = len(rows)
+    wheel = np.full((k, 2, 6, nw), np.nan)
+    rail = np.full((k, 2, 3, nu), np.nan)
+    hertz = np.zeros((k, 7, nh))
+    for j, (w, r, _, _, h) in enumerate(rows):
+        wheel[j, :, :, :w.shape[2]] = w
+        rail[j, :, :, :r.shape[2]] = r
+        hertz[j] = h
+    arr = ClimbArrays(wheel, rail, np.array([r[2] for r in rows]),
+                      np.array([r[3] for r in rows]), hertz, params, pair, z0, phi0, r_s,
+                      fz0, mx0)
+    starts = {}
+    for i in range(n):
+        for a in range(nws):
+            kk = int(pair[i, a])
+            if kk not in starts:  # first guess: the rigid contact's centre height, less the
+                # approach of Hertz on a tread (0.1 mm at 100 kN)
+                setup = resolve_profiles(cases[i]).setup(vehicles[i].wheelsets[a])
+                table = contact_table(setup, np.array([0.0]), yaw=0.0, cache=False)
+                starts[kk] = float(table.centre_height[0])
+            start = starts[kk] - 1e-4 * (0.5 * fz0[i, a] / 1e5) ** (2.0 / 3.0)
+            z0[i, a], phi0[i, a], r_s[i, a] = static_position(arr, kk, params[i], fz0[i, a],
+                                                              mx0[i, a], start)
+    return arr
