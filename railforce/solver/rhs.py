@@ -157,6 +157,9 @@ def pack(model, load_tolerance: float, load_passes: int) -> Packed:
                                      tables.half_distance, wsp[..., _L0])
     cp = np.zeros((n, _NCP))
     climb = getattr(p, "climb", None)
+    if (climb is None) == (len(getattr(model.vehicle, "ws_z", ())) > 0):
+        raise ValueError("free wheelsets (assemble(free_wheelsets=True)) need the climb "
+                         "contact (BatchParameters.climb), and the climb contact needs them")
     wsp[..., _CSET] = -1.0
     if climb is None:
         clw = np.zeros((1, 2, 6, 1))

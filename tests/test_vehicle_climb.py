@@ -1,0 +1,195 @@
+"""contact.model: climb, the vehicle's wheelsets free vertically and in roll on elastic
+profile contact (docs/climb.md, "In the vehicle model (contact.model: climb)").
+
+The cheap checks: the free-wheelset assembly is the same matrix partitioned differently, the
+static state carries the vehicle's axle loads (by hand from its masses), the elastic contact's
+geometry is the rigid table's, the derailed event, the refusal at rest. The simulations
+(the paper's case against the table model, a climb that derails) are marked slow.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from railforce.article import equations_vehicle
+from railforce.case import resolve_case
+from railforce.errors import CaseError
+from railforce.vehicle import assemble
+
+SAMPLES = Path(__file__).resolve().parents[1] / "samples"
+G = 9.80665
+
+
+def _case(sample="dpkr2-profiles.yaml", model="climb", irregularities=None, **changes):
+    raw = yaml.safe_load((SAMPLES / sample).read_text())
+    raw["contact"]["model"] = model
+    raw["distance"] = "70 m"
+    if changes.get("speed") == "0 m/s":  # a car at rest has a duration, not a distance
+        raw.pop("distance")
+        raw["duration"] = "1 s"
+    if irregularities is not None:
+        raw["track"]["irregularities"] = irregularities
+    for path, value in changes.items():
+        node = raw
+        keys = path.split(".")
+        for k in keys[:-1]:
+            node = node[k]
+        node[keys[-1]] = value
+    return resolve_case(raw, base_dir=SAMPLES)
+
+
+def test_free_wheelsets_partition_the_same_matrices():
+    """With free wheelsets the wheelsets' z and phi move from the prescribed coordinates to
+    the free ones: every stiffness and damping entry is the one the prescribed model has, the
+    masses are the vehicle file's m_w and J_x, and the static wheel loads are the same."""
+    veh = equations_vehicle(_case(irregularities=[]))
+    a, b = assemble(veh), assemble(veh, free_wheelsets=True)
+    assert b.prescribed_labels == []
+    assert set(b.free_labels) == set(a.free_labels) | set(a.prescribed_labels)
+    ia = [b.free_labels.index(x) for x in a.free_labels]
+    ip = [b.free_labels.index(x) for x in a.prescribed_labels]
+    for big, small in (("K", "K"), ("C", "C")):
+        full_b = getattr(b, f"{big}_ff")
+        np.testing.assert_array_equal(full_b[np.ix_(ia, ia)], getattr(a, f"{small}_ff"))
+        np.testing.assert_array_equal(full_b[np.ix_(ia, ip)], getattr(a, f"{small}_fp"))
+        np.testing.assert_array_equal(full_b[np.ix_(ip, ip)], getattr(a, f"{small}_pp"))
+    assert b.M[b.ws_z] == pytest.approx(a.ws_mass)
+    assert b.M[b.ws_phi] == pytest.approx(a.ws_jx)
+    np.testing.assert_array_equal(b.static_wheel_load, a.static_wheel_load)
+
+
+@pytest.fixture(scope="module")
+def straight():
+    """The paper's vehicle on straight ideal track with profile contact, both models."""
+    from railforce.simulation import build_model
+
+    return {m: build_model([_case(model=m, irregularities=[])]) for m in ("profile", "climb")}
+
+
+def test_static_state_carries_the_axle_loads(straight):
+    """At rest on straight ideal track (the state X = 0) each wheel carries the static load:
+    by hand, a quarter of the car body, half a bogie frame and the wheelset,
+    (39.65 / 4 + 4.6 / 2 + 1.52) t g = 134.67 kN per axle, half per wheel; nothing
+    accelerates, and the centred wheelset's lateral forces cancel."""
+    model = straight["climb"]
+    X = np.zeros((1, 2 * model.nf))
+    h = model.evaluate(0.0, X, full=True)
+    axle = (39.65e3 / 4 + 4.6e3 / 2 + 1.52e3) * G
+    np.testing.assert_allclose(h["wheel_load"][0], axle / 2, rtol=1e-5)
+    np.testing.assert_allclose(h["lateral_force"][0, :, 0], -h["lateral_force"][0, :, 1],
+                               atol=1e-6 * axle)
+    acc = model.evaluate(0.0, X)[0]
+    labels = model.vehicle.free_labels
+    z = [labels.index(f"ws{i}.z") for i in range(1, 5)]
+    # 1e-4 of g: the Newton of the static state stops at ~1e-5 of the load (the grid's noise)
+    assert np.max(np.abs(acc[z])) < 1e-3
+    assert np.all(h["lift"][0] == 0.0)
+    assert not np.any(h["flange_contact"][0])
+
+
+def test_elastic_contact_has_the_tables_geometry(straight):
+    """The elastic contact's tread point, shifted laterally with the wheelset resting on its
+    rails (height and roll where the contact carries the load), has the rolling radius and
+    contact angle of the rigid contact table (railforce.contact.tables) within 2 um and
+    0.02 deg up to 8 mm, where the table's flange first touches at 8.19 mm."""
+    from railforce.climb.vehicle import _eval, static_position
+    from railforce.contact.wheel import W_CONTACT_ANGLE, W_RADIUS_INCREMENT
+
+    ca = straight["climb"].params.climb
+    tb = straight["profile"].params.contact_tables
+    prm = ca.params[0]
+    om = prm[3] / ca.r_static[0, 0]
+    z = ca.z0[0, 0]
+    for y in (0.0, 0.003, 0.006, 0.008):
+        z, phi, _ = static_position(ca, 0, prm, ca.fz0[0, 0], 0.0, z, y=y, om=om)
+        _, out, _ = _eval(ca, 0, prm, z, phi, om, full=True, y=y)
+        left, right = tb.row(tb.index[0, 0, 0], y), tb.row(tb.index[0, 0, 1], -y)
+        assert out[W_RADIUS_INCREMENT] == pytest.approx([left[0], right[0]], abs=2e-6)
+        assert np.degrees(out[W_CONTACT_ANGLE]) == pytest.approx(
+            np.degrees(np.arctan([left[1], right[1]])), abs=0.02)
+
+
+def test_derailed_event_from_the_run():
+    """A run that stopped because a flange tip passed its rail's crown carries the event
+    'derailed' with where and when, first in time among the events."""
+    from types import SimpleNamespace
+
+    from railforce.events import detect_events
+
+    t = np.linspace(0.0, 1.0, 6)
+    z = np.zeros((6, 1, 2))
+    h = {"tread_load": z + 1e4, "outward": z, "flange_contact": z, "y_q": z}
+    case = _case(model="conicity", irregularities=[], **{"contact.creep_law": "kalker"})
+    run = SimpleNamespace(histories=h, wheelsets=["ws1"], x=30.0 * t,
+                          wheelset_lag=np.zeros(1), t=t, case=case,
+                          solver={"derailed": {"t_s": 0.9, "x_m": 27.0, "wheelset": "ws1",
+                                               "wheel": "right"}})
+    events = detect_events(run, 1.0)
+    assert [(e["kind"], e["wheelset"], e["wheel"], e["x_m"]) for e in events] == [
+        ("derailed", "ws1", "right", 27.0)]
+
+
+def test_climb_at_rest_is_refused():
+    from railforce.simulation import simulate
+
+    with pytest.raises(CaseError, match="climb simulates a running vehicle"):
+        simulate(_case(irregularities=[], speed="0 m/s"))
+
+
+# ----------------------------------------------------------------------------------------
+# simulations
+# ----------------------------------------------------------------------------------------
+def _paper(model, amplitude):
+    irr = [{"type": "sinusoid", "plane": "lateral", "rail": "both", "amplitude": amplitude,
+            "wavelength": "15 m", "phase": "0 deg", "start": "5 m", "fade_in": "10 m"}]
+    return _case(model=model, irregularities=irr)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("amplitude", ["3 mm", "6 mm"])
+def test_paper_case_frame_force_agrees_with_the_table_model(amplitude):
+    """The paper's case with profiles (30 m/s, 70 m): the frame force of ws1 agrees with
+    contact.model: profile within 12 %, at 3 mm (no flange contact in either model; sum(Y) of
+    ws1 too) and at the paper's 6 mm. The two share the profiles' geometry (test above); the
+    tolerance is the two differences known before the runs (docs/climb.md 7.3): the table
+    model turns the wheel at v / r0 with the nominal radius r0, 0.255 mm above the centred
+    tread contact's, a mean braking force of ~6 kN per wheel that takes 7 % of the lateral
+    creep force's friction (mu Q = 16.8 kN), and FASTSIM's saturation against Polach's (a few
+    %). The directing force is not compared: the climb contact's rail is rigid, the table
+    model's flange acts through the rail's 30 MN/m (docs/climb.md 7.2)."""
+    from railforce.simulation import simulate
+
+    peaks = {}
+    for model in ("profile", "climb"):
+        r = simulate(_paper(model, amplitude))
+        w = r.window
+        h = r.histories
+        if amplitude == "3 mm":
+            assert not np.any(h["flange_contact"][w])
+        peaks[model] = (np.abs(h["frame_force"][w, 0]).max(),
+                        np.abs(h["lateral_force"][w, 0].sum(axis=1)).max())
+    assert peaks["climb"][0] == pytest.approx(peaks["profile"][0], rel=0.12)
+    if amplitude == "3 mm":
+        assert peaks["climb"][1] == pytest.approx(peaks["profile"][1], rel=0.12)
+
+
+def test_integration_stops_when_a_flange_tip_passes_the_crown(straight):
+    """The integrator stops a case whose wheel's flange tip is above its rail's crown after
+    a step, as a result (not an error): the time, the wheelset and the side, and the output
+    times not reached are NaN. ws2 starts 30 mm above its static height; the new GOST
+    flange's tip is 28.8 mm below the rail's crown there (its left wheel is found first)."""
+    from railforce.solver.kernel import FastBatchedModel
+
+    model = straight["climb"]
+    fast = FastBatchedModel(model.vehicle, model.params)
+    X0 = np.zeros((1, 2 * model.nf))
+    X0[0, model.vehicle.free_labels.index("ws2.z")] = 0.030
+    t_out = np.linspace(0.0, 0.01, 6)
+    res = fast.integrate(X0, t_out, method="rk4", fixed_step=1e-4)
+    assert res.derailed == {0: dict(t_s=pytest.approx(1e-4), wheelset=1, side=0, outputs=1)}
+    assert np.all(np.isnan(res.X[1:]))
+    np.testing.assert_array_equal(res.X[0], X0)
