@@ -543,6 +543,9 @@ def test_evaluate_many_equals_evaluate_at_each_time():
         ref_many = ref.evaluate_many(t, X)
         # the reference knows straight track only: the design-geometry outputs are 0 here
         for key in set(many) - set(ref_many):
+            if key in ("lift", "contact_angle"):  # the climb contact's outputs only
+                assert np.all(np.isnan(many[key])), key
+                continue
             assert key in ("curvature", "cant_angle", "unbalanced_acceleration"), key
             assert not np.any(many[key]), key
         for key, arr in ref_many.items():
