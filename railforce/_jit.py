@@ -33,7 +33,7 @@ __all__ = ["CACHE_DIR", "COMPILED_MODULES", "HAVE_NUMBA", "flat_arrays", "jit", 
 #: the compiled cache.
 COMPILED_MODULES = ("_jit.py", "contact/wheel.py", "contact/creep.py", "track/compiled.py",
                     "solver/rhs.py", "solver/kernel.py", "solver/integrators.py",
-                    "climb/model.py", "contact/fastsim.py")
+                    "climb/model.py", "contact/fastsim.py", "climb/vehicle.py")
 
 
 def _cache_dir() -> str | None:

@@ -184,13 +184,17 @@ def _maxima_table(summary: dict):
                 "creep longit.\n[kN]", "directing\n(simulated) [kN]", "Y/Q max\n(raw) [-]",
                 "Q min\n(raw) [kN]"):
         table.add_column(col, justify="right")
+    def num(v, digits):  # no sample counted (a run that ended before the run-in did): "-"
+        return "-" if v is None else f"{v:.{digits}f}"
+
     for ws in summary["wheelsets"]:
-        qmin = min(w["wheel_load_min_kN"] for w in ws["wheels"].values())
+        loads = [w["wheel_load_min_kN"] for w in ws["wheels"].values()
+                 if w["wheel_load_min_kN"] is not None]
         table.add_row(f"{ws['name']} ({ws['position_in_bogie']})",
-                      f"{ws['frame_force_max_kN']:.2f}", f"{ws['creep_force_lateral_max_kN']:.2f}",
-                      f"{ws['creep_force_longitudinal_max_kN']:.2f}",
-                      f"{ws['directing_force_max_kN']:.2f}", f"{ws['y_q_max']:.3f}",
-                      f"{qmin:.1f}")
+                      num(ws["frame_force_max_kN"], 2), num(ws["creep_force_lateral_max_kN"], 2),
+                      num(ws["creep_force_longitudinal_max_kN"], 2),
+                      num(ws["directing_force_max_kN"], 2), num(ws["y_q_max"], 3),
+                      num(min(loads) if loads else None, 1))
     table.caption = ("raw: unfiltered samples; the criteria below are processed as EN 14363 "
                      "prescribes (20 Hz low-pass, 2 m window), so their values differ")
     return table

@@ -46,6 +46,11 @@ def detect_events(result, nadal_limit: float, climb_length: float = 2.0) -> list
         flange_height = np.full((nws, 2), float(result.case.vehicle.wheel.flange_height.value))
     else:  # profile contact: where each wheel's flange touches, its profile's flange height
         clearance, flange_height = reach
+    # contact.model: climb follows the wheel up its flange and off its rail: its range ends
+    # where a flange tip passes the crown (the derailed event below), so a wheel lift is a
+    # wheel that no contact point carries (Q <= 0, not its tread alone), and the climb and
+    # overrun predictions of the small-displacement model are not events there
+    climb = getattr(result.case.contact, "model", "conicity") == "climb"
     events = []
     for i, ws in enumerate(result.wheelsets):
         x_ws = result.x - result.wheelset_lag[i]
@@ -56,6 +61,12 @@ def detect_events(result, nadal_limit: float, climb_length: float = 2.0) -> list
                                "message": f"{text} at x = {_x[k]:.2f} m (t = {result.t[k]:.3f} s),"
                                           f" wheelset {_ws}, {_side} wheel", **extra})
 
+            if climb:
+                lift = np.flatnonzero(h["wheel_load"][:, i, j] <= 0.0)
+                if lift.size:
+                    add("wheel_lift", lift[0], "wheel lift (no contact point carries load, "
+                        "Q <= 0)")
+                continue
             lift = np.flatnonzero(h["tread_load"][:, i, j] <= 0.0)
             if lift.size:
                 add("wheel_lift", lift[0], "wheel lift (tread load Q <= 0) predicted")

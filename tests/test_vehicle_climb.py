@@ -193,3 +193,44 @@ def test_integration_stops_when_a_flange_tip_passes_the_crown(straight):
     assert res.derailed == {0: dict(t_s=pytest.approx(1e-4), wheelset=1, side=0, outputs=1)}
     assert np.all(np.isnan(res.X[1:]))
     np.testing.assert_array_equal(res.X[0], X0)
+
+
+@pytest.mark.slow
+def test_simulate_ends_with_the_derailed_event(monkeypatch, tmp_path):
+    """Through simulate and the CLI: a run whose flange tip passes the crown ends there, with
+    the event 'derailed' first, the verdict undetermined (nothing evaluated after it), and
+    summary.json written even when it happens before the results count. (The rails' crown is
+    lowered by 28.5 mm, so the new flange's tip is 0.3 mm below it at rest and the first
+    flange contact of the paper's sinusoid lifts it over.)"""
+    import json
+
+    from typer.testing import CliRunner
+
+    import railforce.climb.vehicle as cv
+    from railforce.cli import app
+
+    orig = cv._pair_arrays
+
+    def lowered(prepared):
+        w, r, meta, sizes, h = orig(prepared)
+        meta = meta.copy()
+        meta[cv._M_CROWN] -= 0.0285
+        return w, r, meta, sizes, h
+
+    monkeypatch.setattr(cv, "_pair_arrays", lowered)
+    irr = [{"type": "sinusoid", "plane": "lateral", "rail": "both", "amplitude": "6 mm",
+            "wavelength": "15 m", "phase": "0 deg", "start": "2 m", "fade_in": "5 m"}]
+    raw = yaml.safe_load((SAMPLES / "dpkr2-profiles.yaml").read_text())
+    raw["contact"]["model"] = "climb"
+    raw["distance"] = "40 m"
+    raw["track"]["irregularities"] = irr
+    path = tmp_path / "case.yaml"
+    path.write_text(yaml.safe_dump(raw))
+    out = tmp_path / "out"
+    res = CliRunner().invoke(app, ["simulate", str(path), "--out", str(out)])
+    assert res.exit_code == 0, res.output
+    summary = json.loads((out / "summary.json").read_text())
+    first = summary["events"][0]
+    assert (first["kind"], first["wheelset"]) == ("derailed", "ws1")
+    assert first["x_m"] < 40.0
+    assert summary["verdict"]["status"] == "undetermined"

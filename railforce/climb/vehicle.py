@@ -146,13 +146,13 @@ def wheelset_climb(W, R, meta, sizes, hz, prm, y, z, phi, psi, yd, zd, phid, psi
                 r = rec[side, k]
                 if r[0] == 0.0:
                     continue
-                creep_lat += r[14] * math.cos(r[1])
-                creep_lon += r[8]
                 if r[1] > prm[7]:
                     fl_n += r[2]
                     fl_h += r[2] * math.sin(r[1])
                     flag = 1.0
-                else:
+                else:  # the tread's: its creep forces and its load
+                    creep_lat += r[14] * math.cos(r[1])
+                    creep_lon += r[8]
                     tread_fz += r[4]
                     if r[2] > tread_n:
                         tread_n = r[2]
