@@ -402,8 +402,10 @@ def _store_arrays(path: Path, **arrays) -> None:
         pass
 
 
-def tables_for_cases(cases) -> ProfileTables | None:
-    """The tables of a batch's cases, or None when no case uses profile contact."""
+def tables_for_cases(cases, flange: bool = True) -> ProfileTables | None:
+    """The tables of a batch's cases, or None when no case uses profile contact; with
+    ``flange`` also the flange contacts' FASTSIM tables (what the dynamics need; the geometry's
+    readers, :func:`flange_angle` and :func:`flange_reach`, do not)."""
     from railforce.contact.profile_geometry import wheel_on_rail
     from railforce.contact.profiles import resolve_profiles, wheel_dimensions
 
@@ -456,7 +458,8 @@ def tables_for_cases(cases) -> ProfileTables | None:
                     touch.append(_CACHE[key][j][2])
                 index[n, i, j] = keys[(key, j)]
                 half[n, i] += 0.5 * _CACHE[key][j][1]
-    flange, flange_index, flange_friction = _flange_tables(cases, index, tables, keys_of)
+    flange, flange_index, flange_friction = (_flange_tables(cases, index, tables, keys_of)
+                                             if flange else (None, None, None))
     return ProfileTables(np.ascontiguousarray(np.stack(tables)), -W_RANGE, W_STEP, index,
                          np.where(index[..., 0] >= 0, half, np.nan), np.array(touch),
                          flange=flange, flange_index=flange_index,
@@ -535,7 +538,7 @@ def flange_angle(case) -> float:
     smallest is the cautious one)."""
     if getattr(case.contact, "model", "conicity") != "profile":
         return float(case.vehicle.wheel.flange_angle.value)
-    tables = tables_for_cases([case])
+    tables = tables_for_cases([case], flange=False)
     return float(tables.touch[tables.index[0], 1].min())
 
 
@@ -546,6 +549,6 @@ def flange_reach(case):
     conicity model (the case's ``track.flange_clearance`` and ``wheel.flange_height``)."""
     if getattr(case.contact, "model", "conicity") != "profile":
         return None
-    tables = tables_for_cases([case])
+    tables = tables_for_cases([case], flange=False)
     facts = tables.touch[tables.index[0]]  # (nws, 2, 3)
     return facts[..., 0], facts[..., 2]

@@ -1273,7 +1273,7 @@ def key_instant_section(case, summary: dict, result, lang: Lang) -> dict | None:
     k = int(np.flatnonzero(window)[np.nanargmax(np.abs(h["y_q"][window, i, j]))])
     ws = names[i]
     setup = resolve_profiles(case).setup(ws)
-    tables = tables_for_cases([case])
+    tables = tables_for_cases([case], flange=False)
     touch = tables.touch[tables.index[0, case.vehicle.wheelsets.index(ws)], 0]  # two w_fc
     w = h["outward"][k, i]
     held = np.minimum(w, touch)  # past its touch the wheel stays against the pressed rail
