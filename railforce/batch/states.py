@@ -39,6 +39,24 @@ def _event_text(event: dict | None) -> str:
     return f"{event.get('kind', 'validity event')}{where}" + (f" ({who})" if who else "")
 
 
+#: what summary.json writes in ``value_text`` for a value that is not finite (strict JSON:
+#: the value itself is null; railforce.criteria.result)
+_INFINITE_TEXTS = {"+inf": math.inf, "inf": math.inf, "-inf": -math.inf}
+
+
+def criterion_value(c: dict | None) -> float | None:
+    """A criterion result's value as a number. summary.json writes a value that is not
+    finite as null with its ``value_text``: ``"+inf"`` is the Y/Q of a lifted wheel
+    (docs/criteria.md section 5), the most dangerous value there is, not a missing one, so it
+    comes back as ``inf``; a value not evaluated stays ``None``."""
+    if not c:
+        return None
+    value = c.get("value")
+    if value is not None:
+        return value
+    return _INFINITE_TEXTS.get(str(c.get("value_text") or "").strip())
+
+
 def _margin_key(c: dict) -> float:
     """A criterion's margin for ordering; a criterion not evaluated (margin None or NaN)
     last."""
@@ -169,7 +187,7 @@ def evaluation_state(summary: dict | None, criterion: str = "any",
             "margin": (float(gov["margin"]) if gov and isinstance(gov.get("margin"), int | float)
                        and gov["margin"] == gov["margin"] else None),
             "governing": gov["name"] if gov else None,
-            "value": gov.get("value") if gov else None,
+            "value": criterion_value(gov),
             "limit": gov.get("limit") if gov else None,
             "verdict_status": (verdict or {}).get("status"),
             "creep_above_friction": creep, "creep_to_friction_max": ratio,

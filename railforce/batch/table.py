@@ -9,7 +9,7 @@ import math
 from typing import Any
 
 from railforce.batch.common import CASES
-from railforce.batch.states import evaluation_state
+from railforce.batch.states import criterion_value, evaluation_state
 from railforce.case.sweep import SweepCase, SweepPlan, value_si
 from railforce.criteria import registry
 
@@ -38,8 +38,8 @@ def compact_summary(summary: dict) -> dict:
                        "wheels": {side: {"wheel_load_min_kN": w.get("wheel_load_min_kN")}
                                   for side, w in ws.get("wheels", {}).items()}}
                       for ws in summary.get("wheelsets", [])],
-        "criteria": [{k: c.get(k) for k in ("name", "value", "limit", "margin", "passed",
-                                            "confirmed", "state", "state_reason")}
+        "criteria": [{k: c.get(k) for k in ("name", "value", "value_text", "limit", "margin",
+                                            "passed", "confirmed", "state", "state_reason")}
                      for c in summary.get("criteria", []) or []],
         "criteria_all": [{k: c.get(k) for k in ("name", "margin", "passed", "state",
                                                 "state_reason")}
@@ -148,7 +148,7 @@ def summary_row(summary: dict | None) -> dict[str, Any]:
         # "passed" only when the state is satisfied: an undetermined criterion passed on
         # what was evaluated, which is not a pass (summary.json keeps that "passed")
         row[f"{kind}.passed"] = ev["state"] == "satisfied"
-        row[f"{kind}.value"] = c["value"]
+        row[f"{kind}.value"] = criterion_value(c)  # a lifted wheel's Y/Q: inf
         row[f"{kind}.limit"] = c["limit"]
         row[f"{kind}.margin"] = c["margin"]
         row[f"{kind}.governing"] = where

@@ -167,6 +167,8 @@ def _pct(lang: Lang, x: float | None) -> str:
 
 def _sig(lang: Lang, x: Any) -> str:
     v = _f(x)
+    if v is None and isinstance(x, int | float) and math.isinf(x):
+        return "+∞" if x > 0 else "−∞"  # a lifted wheel's Y/Q, not a missing value
     return "–" if v is None else lang.sig(v, 3)
 
 

@@ -369,6 +369,20 @@ def _number(v: Any) -> float:
         return math.nan
 
 
+def _margin(row: dict, kind: str) -> float | None:
+    """The margin of ``kind`` in one row for its quantiles: an infinite value (the Y/Q of a
+    lifted wheel, written null in summary.json) has an infinite margin, on the violated side
+    of an upper limit, not a missing one (which would leave the quantiles to the runs that
+    kept their wheels on the rails)."""
+    margin = row.get(f"{kind}.margin")
+    value = row.get(f"{kind}.value")
+    if margin is None and isinstance(value, float) and math.isinf(value):
+        crit = registry.by_name(kind)
+        upper = crit is None or crit.comparison == "<="
+        return -math.inf if (value > 0) == upper else math.inf
+    return margin
+
+
 def _results(spec: UncertaintySpec, design: Design, cases: list[SweepCase], statuses: dict,
              record: dict, samples: int, runs_list: list[dict], notes: list[str], *,
              n_resamples: int, analyse: bool) -> tuple[dict, list[dict], list[dict]]:
@@ -411,8 +425,7 @@ def _results(spec: UncertaintySpec, design: Design, cases: list[SweepCase], stat
         if kind != "any":
             entry["value"] = analysis.quantiles([rows[i].get(f"{kind}.value")
                                                  for i in prob_idx])
-            entry["margin"] = analysis.quantiles([rows[i].get(f"{kind}.margin")
-                                                  for i in prob_idx])
+            entry["margin"] = analysis.quantiles([_margin(rows[i], kind) for i in prob_idx])
             limits = [float(x) for x in (rows[i].get(f"{kind}.limit") for i in prob_idx)
                       if x is not None]
             same = bool(limits) and max(limits) - min(limits) <= 1e-6 * max(
