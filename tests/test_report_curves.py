@@ -189,3 +189,19 @@ def test_a_curves_block_without_what_the_report_reads_is_named(curve):
     assert "object" in found["curves[0].wheelsets[1].guiding_force_kN"]
     assert "missing" in found["curves[0].wheelsets[2].angle_of_attack_mrad.extreme"]
     assert check_summary(curve.summary, "summary.json") == []
+
+
+@pytest.mark.parametrize("lang", ["en", "uk"])
+def test_the_model_section_describes_curved_track(curve, lang):
+    # on 1ce1c6b the model section of a curve case said "running at constant speed on
+    # straight track" and listed "Curves and cant" first among what the model does not cover
+    L = Lang(lang)
+    text = getattr(curve, lang).text
+    straight, curved = L.t("m_scope"), L.t("m_scope_curved")
+    d = next(i for i, (a, b) in enumerate(zip(straight, curved, strict=False)) if a != b)
+    assert _flat(curved[d:d + 40]) in text
+    assert _flat(straight[d:d + 25]) not in text        # "straight track"
+    not_covered = L.t("m_not").split("; ")
+    assert len(not_covered) == 7
+    assert not_covered[0] not in text                   # curves and cant
+    assert _flat(not_covered[1]).capitalize() in text   # traction and braking, first now

@@ -57,3 +57,29 @@ def test_no_key_instant_on_the_conicity_model(tmp_path):
 
     case = load_case(SAMPLES / "dpkr2-straight.yaml")
     assert key_instant_section(case, {"criteria": []}, None, Lang("en")) is None
+
+
+@pytest.mark.parametrize("lang", ["en", "uk"])
+def test_the_model_section_describes_the_profiles_flange(folder, lang):
+    # on 1ce1c6b the model section of a profile-contact case gave the flange the vehicle
+    # file's angle and said "Flange friction is not modelled" (and listed flange friction
+    # among what is not covered), and showed the ellipse of contact.hertz as if the model's
+    from railforce.case import load_case
+    from railforce.report.simulate import model_texts
+
+    run = read_folder(folder)
+    case = as_run(run.case, run.case_dump)
+    L = Lang(lang)
+    texts = model_texts(case, run.summary, L)
+    angle = run.summary["settings"]["flange_angle_deg"]
+    assert L.qty(angle, "deg", 1) in texts["flange"]
+    assert L.num(case.contact.friction_flange, 2) in texts["flange"]
+    assert texts["flange"] != L.t("m_flange", k="", c="", g1="")
+    items = L.t("m_not").split("; ")
+    assert items[5] not in texts["not_covered"]         # flange friction: modelled here
+    assert items[3] not in texts["not_covered"]         # spin: modelled at the flange
+    assert L.t("m_not_spin_tread") in texts["not_covered"]
+    assert texts["scope"] == L.t("m_scope")             # straight track
+    conicity = load_case(SAMPLES / "dpkr2-straight.yaml")
+    assert model_texts(conicity, {}, L)["not_covered"] == L.t("m_not")
+    assert "Flange friction is not modelled" in model_texts(conicity, {}, Lang("en"))["flange"]

@@ -625,6 +625,53 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
               "складова H / tg γ_1 додається до Q цього колеса. Тертя на гребені не моделюється. "
               "Навантаження від коліс Q визначаються з рівноваги кожної колісної пари у "
               "вертикальному напрямку та щодо поздовжньої осі з урахуванням заданого руху."},
+    "m_flange_profile": {
+        "en": "Flange contact, from the profiles: once a wheel's outward displacement reaches "
+              "the point where its flange touches its rail (from the contact tables, not the "
+              "case's nominal flange clearance), the rail head yields elastically ({k}, {c}). "
+              "The horizontal force H pushes the wheel back; N = H / sin δ_f at the flange's "
+              "own contact angle δ_f is the simulated directing force, its vertical part taken "
+              "off the tread; the criteria take the smallest flange contact angle of the "
+              "case's wheels, {g1}. The flange carries its own creep forces on its own Hertz "
+              "ellipse, limited by the flange friction μ = {mu}. Wheel loads Q follow from each "
+              "wheelset's vertical and roll equilibrium with its prescribed motion.",
+        "uk": "Контакт гребеня, за профілями: коли зміщення колеса назовні досягає точки, де "
+              "його гребінь торкається рейки (за таблицями контакту, а не за номінальним "
+              "зазором випадку), головка рейки пружно відтискається ({k}, {c}). Горизонтальна "
+              "сила H відштовхує колесо назад; N = H / sin δ_f за власного кута контакту "
+              "гребеня δ_f — модельована направляюча сила, її вертикальна складова знімається "
+              "з поверхні кочення; критерії беруть найменший кут контакту гребеня коліс "
+              "випадку, {g1}. Гребінь має власні сили крипу на власному еліпсі Герца, обмежені "
+              "тертям на гребені μ = {mu}. Навантаження від коліс Q визначаються з рівноваги "
+              "кожної колісної пари у вертикальному напрямку та щодо поздовжньої осі з "
+              "урахуванням заданого руху."},
+    "m_kalker_profile": {
+        "en": "With profile contact these are the values of the case's contact.hertz inputs "
+              "(crown and tread radii) at the static load, for comparison only: the dynamics "
+              "compute the Hertz ellipse and Kalker's coefficients at each tread and flange "
+              "contact point from the profiles' curvatures (docs/model.md §4.2).",
+        "uk": "За контакту за профілями це значення вхідних даних contact.hertz випадку "
+              "(радіуси головки рейки та поверхні кочення) за статичного навантаження, лише "
+              "для порівняння: розрахунок визначає еліпс Герца та коефіцієнти Калкера в кожній "
+              "точці контакту поверхні кочення та гребеня за кривинами профілів "
+              "(docs/model.md §4.2)."},
+    "m_not_spin_tread": {
+        "en": "spin creep on the tread (the tread's creep law has no spin term; at the flange "
+              "it is modelled, see above)",
+        "uk": "спін-крип на поверхні кочення (закон крипу поверхні кочення не має складової "
+              "спіну; у контакті гребеня його враховано, див. вище)"},
+    "m_scope_curved": {
+        "en": "A rail vehicle (car body, bogie frames, wheelsets: rigid bodies) running at "
+              "constant speed on the case's design geometry (tangents, transitions, circular "
+              "curves with cant; the equations in a track-following frame, docs/model.md §5); "
+              "small motions about its static state, linear suspension, nonlinear wheel–rail "
+              "contact with the flange clearance.",
+        "uk": "Рейковий екіпаж (кузов, рами візків, колісні пари — тверді тіла), що рухається "
+              "зі сталою швидкістю проєктною геометрією колії випадку (прямі, перехідні криві, "
+              "кругові криві з піднесенням зовнішньої рейки; рівняння — у системі координат, "
+              "що слідує за колією, docs/model.md §5); малі переміщення відносно статичного "
+              "стану, лінійне ресорне підвішування, нелінійний контакт колеса з рейкою із "
+              "зазором між гребенем і рейкою."},
     "m_solver_t": {"en": "Solver and its accuracy", "uk": "Чисельне інтегрування та його "
                                                           "точність"},
     "m_solver_dopri5": {

@@ -676,6 +676,43 @@ def _get(block: dict, *path: str) -> float:
     return float(node) if isinstance(node, int | float) else math.nan
 
 
+def model_texts(case, summary: dict, lang: Lang) -> dict[str, str]:
+    """The model section's scope, flange contact and what the model does not cover, for the
+    case as it ran: on curved track the scope is the design geometry and curves are not
+    among what is not covered; with profile contact the flange is the profiles' (its contact
+    angle as the criteria took it, its creep forces limited by the flange friction), not the
+    vehicle file's flange angle without friction (docs/model.md §4.2, §5)."""
+    t = lang.t
+    trk = case.track
+    profile = getattr(case.contact, "model", "conicity") == "profile"
+    k = lang.qty(trk.rail_lateral_stiffness * 1e-6, "MN/m", 1)
+    c = lang.qty(trk.rail_lateral_damping * 1e-3, "kN s/m", 1)
+    if profile:
+        angle = (summary.get("settings") or {}).get("flange_angle_deg")
+        flange = t("m_flange_profile", k=k, c=c,
+                   g1=lang.qty(angle, "deg", 1) if angle is not None else "–",
+                   mu=lang.num(case.contact.friction_flange, 2))
+    else:
+        flange = t("m_flange", k=k, c=c,
+                   g1=lang.qty(math.degrees(case.vehicle.wheel.flange_angle.value), "deg", 1))
+    # the items of what is not covered, in m_not's order: curves; traction; bump stops;
+    # spin; slip-dependent friction; flange friction; climb and lift
+    items = t("m_not").split("; ")
+    if len(items) == 7:
+        block = summary.get("contact") or {}
+        fastsim = (block.get("profiles") or {}).get("flange_creep") == "fastsim"
+        keep = [item for i, item in enumerate(items)
+                if not (i == 0 and trk.alignment is not None) and not (i == 5 and profile)]
+        if profile and fastsim:
+            keep = [t("m_not_spin_tread") if item == items[3] else item for item in keep]
+        not_covered = "; ".join(keep)
+        not_covered = not_covered[:1].upper() + not_covered[1:]
+    else:  # a translation that does not list the seven items: the text as written
+        not_covered = t("m_not")
+    return {"scope": t("m_scope_curved" if trk.alignment is not None else "m_scope"),
+            "flange": flange, "not_covered": not_covered}
+
+
 def creep_law_texts(contact, block: dict | None, origin: str, radius: float,
                     static_load_kN: float, lang: Lang) -> dict[str, Any]:
     """What the model section says about the creep law and its saturation.
@@ -1465,6 +1502,9 @@ def build_context(folder: str | Path, lang: Lang, *, command: str, report_date,
     rk = float(np.mean(statics)) if statics else math.nan
     block, origin = contact_summary(summary, case, r0, rk)
     creep = creep_law_texts(case.contact, block, origin, r0, rk, L)
+    if block is not None and case.contact.creep_law == "kalker" and getattr(
+            case.contact, "model", "conicity") == "profile":
+        creep["law"].append(t("m_kalker_profile"))  # the ellipse above is not the model's
     def sv(key: str, scale: float = 1.0) -> float:
         value = sol.get(key)
         return math.nan if value is None else float(value) * scale
@@ -1495,7 +1535,7 @@ def build_context(folder: str | Path, lang: Lang, *, command: str, report_date,
                        dev=L.pct(check["max_relative_change_of_peak_forces"], 2),
                        tol=L.pct(check["tolerance"], 1))
     model = {
-        "scope": t("m_scope"),
+        **model_texts(case, summary, L),
         "dof": t("m_dof", n=len(result.coordinate_names),
                  names=", ".join(result.coordinate_names)),
         "eq": t("m_eq"),
@@ -1505,14 +1545,10 @@ def build_context(folder: str | Path, lang: Lang, *, command: str, report_date,
         + " " + creep["forces"],
         "creep_law": creep["law"],
         "saturation": creep["saturation"],
-        "flange": t("m_flange", k=L.qty(trk.rail_lateral_stiffness * 1e-6, "MN/m", 1),
-                    c=L.qty(trk.rail_lateral_damping * 1e-3, "kN s/m", 1),
-                    g1=L.qty(math.degrees(wheel.flange_angle.value), "deg", 1)),
         "solver": solver_text,
         "check": check_text,
         "consistency": t("m_consistency", dev=L.sig(max(_consistency(summary, formulas),
                                                          1e-12), 2)),
-        "not_covered": t("m_not"),
         "signs": t("m_signs"),
     }
 
