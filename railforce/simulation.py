@@ -230,8 +230,37 @@ def _params(cases) -> BatchParameters:
         rail_damping=np.array([rail_in_equations(c)[1] for c in cases], float),
         excitation=_excitation(cases),
         design=_design(cases),
-        contact_tables=tables_for_cases(cases),
+        contact_tables=_contact_tables(cases),
     )
+
+
+def _contact_tables(cases):
+    """The profile contact tables of a batch's cases; a case whose profiles give no table
+    (the wheelset does not fit between its rails: a flange touches with the wheelset centred;
+    no tread contact) is a case error naming its contact.profiles, not a traceback."""
+    try:
+        return tables_for_cases(cases)
+    except ValueError as err:
+        bad = cases
+        if len(cases) > 1:  # which case: the others' tables are cached, so this is cheap
+            for c in cases:
+                try:
+                    tables_for_cases([c])
+                except ValueError:
+                    bad = [c]
+                    break
+        c = bad[0]
+        p = c.contact.profiles
+        gauge = p.gauge if p.gauge is not None else c.track.gauge
+        b2b = (f"{p.back_to_back * 1e3:.6g} mm" if p.back_to_back is not None
+               else "its default")
+        raise CaseError([Problem(
+            file=getattr(c, "source", "<dict>"), line=None, path="contact.profiles",
+            message=(f"the wheel and rail profiles give no contact table: {err}; with the "
+                     f"gauge {gauge * 1e3:.6g} mm and the back-to-back distance {b2b} the "
+                     "wheelset does not sit on its treads between its rails (check "
+                     "contact.profiles.back_to_back, .gauge and the profiles; "
+                     "docs/profiles.md)"))]) from None
 
 
 #: Grid of the sampled design geometry [m]: curvature and cant change over tens of metres, and

@@ -1,0 +1,32 @@
+"""A wheelset that does not fit between its rails (a back-to-back distance too wide for the
+gauge: a flange touches its rail with the wheelset centred) is a case error naming
+contact.profiles, exit 1, no folder; on 1ce1c6b ``railforce simulate`` ended in a traceback
+(ValueError: the flange touches its rail at the table's first row) after validate said OK.
+"""
+
+from __future__ import annotations
+
+import yaml
+from test_batch import short_case
+from typer.testing import CliRunner
+
+from railforce.cli import app
+
+runner = CliRunner()
+
+
+def test_a_wheelset_too_wide_for_its_gauge_is_a_case_error(tmp_path):
+    case = short_case(contact={"profiles": {"wheel": "S1002", "rail": "R65",
+                                            "inclination": "1:20",
+                                            "back_to_back": "1500 mm"}},
+                      solver={"max_step": "2 ms", "output_step": "5 ms"})
+    path = tmp_path / "wide.yaml"
+    path.write_text(yaml.safe_dump(case))
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["simulate", str(path), "--out", str(out)])
+    assert res.exit_code == 1, res.output
+    assert res.exception is None or isinstance(res.exception, SystemExit)  # no traceback
+    text = " ".join(res.output.split())
+    assert "wide.yaml: contact.profiles:" in text
+    assert "back-to-back distance 1500 mm" in text and "gauge 1520 mm" in text
+    assert not out.exists()
