@@ -942,6 +942,7 @@ def expand_cases(bases: list[tuple[BaseCase, str | None]], points: list[dict[str
             for name, setting in scenarios:
                 data = copy.deepcopy(base.data)
                 origin: dict[str, tuple[str, int | None]] = {}
+                created: dict[str, tuple[str, int | None]] = {}
                 bad = False
                 for values, places in ((pt, where),
                                        (setting, scenario_lines.get(name or "", {}))):
@@ -956,6 +957,10 @@ def expand_cases(bases: list[tuple[BaseCase, str | None]], points: list[dict[str
                             continue
                         for p in paths:
                             origin[_display(p)] = place
+                            for k in range(1, len(p)):  # mappings the sweep made: its problems
+                                if not _has_path(base.data, p[:k]):
+                                    created.setdefault(_display(p[:k]), place)
+                                    break
                 label = _label(pt, name, case_file)
                 _zero_speed(data, zero_speed_duration)
                 if label and isinstance(data.get("title"), str):
@@ -966,8 +971,8 @@ def expand_cases(bases: list[tuple[BaseCase, str | None]], points: list[dict[str
                                             lines=base.lines)
                 except CaseError as exc:
                     for problem in exc.problems:
-                        found.setdefault(_key(_relocate(problem, base, origin, sweep_source)),
-                                         []).append(index)
+                        found.setdefault(_key(_relocate(problem, base, origin, sweep_source,
+                                                        created)), []).append(index)
                     bad = True
                 if not bad and resolved.contact.model == "profile":
                     for values, places in ((pt, where),
@@ -1056,14 +1061,37 @@ def _inputs(base: BaseCase, data: dict[str, Any], resolved: ResolvedCase,
     return tuple(out)
 
 
+def _has_path(data: Any, path: Path_) -> bool:
+    """Whether case data holds ``path`` (mapping keys and list indices)."""
+    node = data
+    for seg in path:
+        if isinstance(node, dict) and seg in node:
+            node = node[seg]
+        elif isinstance(node, list) and isinstance(seg, int) and 0 <= seg < len(node):
+            node = node[seg]
+        else:
+            return False
+    return True
+
+
 def _relocate(problem: Problem, base: BaseCase, origin: dict[str, tuple[str, int | None]],
-              sweep_source: str) -> Problem:
-    """A problem of a generated case: at the sweep value that caused it, or in the base."""
+              sweep_source: str,
+              created: dict[str, tuple[str, int | None]] | None = None) -> Problem:
+    """A problem of a generated case: at the sweep value that caused it, or in the base. A
+    problem inside a mapping that the base case does not have and the sweep made (``created``:
+    a sweep over ``contact.profiles.back_to_back`` on a base without ``contact.profiles``) is
+    the sweep value's too, with the case's field and what happened."""
     if problem.file != base.source:
         return problem  # in the vehicle file
     for target, (where, line) in origin.items():
         if problem.path == target or problem.path.startswith(target + "."):
             return Problem(sweep_source, line, where, problem.message)
+    for target, (where, line) in (created or {}).items():
+        if problem.path == target or problem.path.startswith(target + "."):
+            return Problem(sweep_source, line, where, (
+                f"{problem.path}: {problem.message} (the base case has no '{target}': this "
+                "sweep value makes it, with nothing else in it; write the section in the "
+                "base case)"))
     if base.inline_prefix:
         path = ".".join([*map(str, base.inline_prefix), *([problem.path] if problem.path
                                                           else [])])
