@@ -75,10 +75,8 @@ PAIRS = {
 }
 
 
-def flange_point(pair):
-    """The left flange's contact where it touches its rail (the tables' ``w_fc``, the rolled
-    wheelset): angle (against the track; ``delta_wheel`` the wheel's own, from its rolled
-    axle), rolling radius, lateral curvature sum, and the tables' ``c_x, c_y``."""
+def left_table(pair):
+    """The pair's two wheels over their rails and the left wheel's table (with the roll)."""
     w_p, r_p = shipped_profile(pair["wheel"]), shipped_profile(pair["rail"])
     setup = ContactSetup(wheel_left=w_p, wheel_right=w_p, rail_left=r_p, rail_right=r_p,
                          gauge=pair["gauge"], back_to_back=pair["b2b"],
@@ -86,6 +84,14 @@ def flange_point(pair):
                          radius_right=pair["r0"])
     left, right = (wheel_on_rail(setup, s) for s in ("left", "right"))
     t_l, _ = wheelset_tables(left, right, pair["r0"], YOUNG, POISSON)
+    return left, right, t_l
+
+
+def flange_point(pair):
+    """The left flange's contact where it touches its rail (the tables' ``w_fc``, the rolled
+    wheelset): angle (against the track; ``delta_wheel`` the wheel's own, from its rolled
+    axle), rolling radius, lateral curvature sum, and the tables' ``c_x, c_y``."""
+    left, right, t_l = left_table(pair)
     w_fc, _ = _touch(t_l)
     ys = np.arange(-W_RANGE, W_RANGE + 0.5 * ROLL_STEP, ROLL_STEP)
     phi = float(np.interp(w_fc, ys, tread_roll(left, right, ys)))
@@ -181,13 +187,7 @@ def table_check(name, pair, p):
     s -0.02..0.02, xi 0 .. the flange's geometric one."""
     from railforce.contact.tables import flange_creep_table
 
-    w_p, r_p = shipped_profile(pair["wheel"]), shipped_profile(pair["rail"])
-    setup = ContactSetup(wheel_left=w_p, wheel_right=w_p, rail_left=r_p, rail_right=r_p,
-                         gauge=pair["gauge"], back_to_back=pair["b2b"],
-                         inclination=pair["inclination"], radius_left=pair["r0"],
-                         radius_right=pair["r0"])
-    left, right = (wheel_on_rail(setup, s) for s in ("left", "right"))
-    t_l, _ = wheelset_tables(left, right, pair["r0"], YOUNG, POISSON)
+    left, right, t_l = left_table(pair)
     tab = flange_creep_table(t_l, MU)[None]
     d = p["delta"]
     phi = -math.sin(p["delta_wheel"]) / p["r0"]
