@@ -203,3 +203,20 @@ def test_a_sweep_of_a_wheel_value_profile_contact_does_not_use_is_refused(tmp_pa
     (tmp_path / "base.yaml").write_text(yaml.safe_dump(base))
     res = runner.invoke(app, ["batch", str(sweep), "--dry-run", "--out", str(tmp_path / "o")])
     assert res.exit_code == 0, res.output
+
+
+@pytest.mark.parametrize(("gauge", "wheel"), [("1465 mm", "S1002"), ("1405 mm", "S1002"),
+                                              ("1550 mm", "GOST-10791-new"),
+                                              ("1490 mm", "GOST-10791-new"),
+                                              ("1466 mm", None), ("1551 mm", None)])
+def test_the_gauges_tolerance_includes_its_ends(gauge, wheel):
+    # docs/case-format.md 4.4.1: 1435 mm +- 30 mm and 1520 mm +- 30 mm; on 1ce1c6b 1465 and
+    # 1550 mm were refused (1.465 - 1.435 > 0.030 in floating point)
+    data = _new_case()
+    data["track"]["gauge"] = gauge
+    if wheel is None:
+        with pytest.raises(CaseError, match="no default wheel and rail profiles"):
+            resolve_case(data, base_dir=SAMPLES)
+        return
+    case = resolve_case(data, base_dir=SAMPLES)
+    assert case.contact.profiles.wheel == wheel and case.contact.profiles.default

@@ -1659,7 +1659,9 @@ DEFAULT_PROFILE_GAUGE_TOLERANCE = 0.030
 def default_profiles_for(gauge: float) -> dict[str, str] | None:
     """The default profile names for a track gauge [m], or None if railforce has none."""
     for nominal, names in DEFAULT_PROFILES.items():
-        if abs(gauge - nominal) <= DEFAULT_PROFILE_GAUGE_TOLERANCE:
+        # 1e-9 m: 1.465 - 1.435 is 0.030000000000000027 in floating point, and the docs'
+        # "1435 mm +- 30 mm" includes its ends
+        if abs(gauge - nominal) <= DEFAULT_PROFILE_GAUGE_TOLERANCE + 1e-9:
             return dict(names)
     return None
 
