@@ -180,9 +180,9 @@ def _maxima_table(summary: dict):
         title += (f"; the model left its range at x = {first['x_m']:.2f} m: values after it "
                   "describe nothing")
     table = Table(title=title + ")", title_justify="left")
-    for col in ("wheelset", "frame force\n[kN]", "creep lateral\n[kN]",
-                "creep longit.\n[kN]", "directing\n(simulated) [kN]", "Y/Q max\n(raw) [-]",
-                "Q min\n(raw) [kN]"):
+    for col in ("wheelset", "frame force\n\\[kN]", "creep lateral\n\\[kN]",
+                "creep longit.\n\\[kN]", "directing\n(simulated) \\[kN]", "Y/Q max\n(raw) [-]",
+                "Q min\n(raw) \\[kN]"):
         table.add_column(col, justify="right")
     for ws in summary["wheelsets"]:
         qmin = min(w["wheel_load_min_kN"] for w in ws["wheels"].values())
@@ -580,8 +580,8 @@ def _batch_table(run) -> Any:
     table = Table(title=f"{run.manifest['title']}  ({run.manifest['counts']['done']} of "
                         f"{run.manifest['counts']['total']} cases done; maxima over the "
                         "wheelsets)", title_justify="left")
-    for col in ("#", "case", "status", "frame force\n[kN]", "creep lateral\n[kN]",
-                "directing\n[kN]", "Y/Q\n[-]", "verdict", "validity"):
+    for col in ("#", "case", "status", "frame force\n\\[kN]", "creep lateral\n\\[kN]",
+                "directing\n\\[kN]", "Y/Q\n[-]", "verdict", "validity"):
         table.add_column(col, justify="left" if col in ("case", "verdict", "validity")
                          else "right")
     for row in run.rows:
@@ -782,7 +782,7 @@ def critical(
         executor.close()
     table = Table(title=f"{vary} against {criterion} ({len(res.evaluations)} evaluations)",
                   title_justify="left")
-    for col in (f"{vary} [{res.unit}]", "state", "margin [%]", "governing", "validity",
+    for col in (f"{vary} \\[{res.unit}]", "state", "margin [%]", "governing", "validity",
                 "iteration"):
         table.add_column(col, justify="left" if col in ("governing", "state", "validity")
                          else "right")
@@ -1198,17 +1198,17 @@ def contact(
     out: Annotated[Path, typer.Option(
         "--out", "-o", help="Folder for contact-geometry.csv and the figures.",
         show_default=False)],
-    gauge: Annotated[float, typer.Option("--gauge", help="Track gauge [mm], at --gauge-depth "
+    gauge: Annotated[float, typer.Option("--gauge", help="Track gauge \\[mm], at --gauge-depth "
                                                          "below the rails' top.")] = 1435.0,
     b2b: Annotated[float, typer.Option("--b2b", help="Back-to-back distance of the wheels' "
-                                                     "inner faces [mm].")] = 1360.0,
+                                                     "inner faces \\[mm].")] = 1360.0,
     inclination: Annotated[str, typer.Option(
         "--inclination", help="Rail inclination: 1:40, 1:20 or 0 (a profile inclined "
                               "already).")] = "1:40",
     radius: Annotated[float, typer.Option("--radius", help="Nominal rolling radius of the "
-                                                           "wheels [mm].")] = 460.0,
+                                                           "wheels \\[mm].")] = 460.0,
     radius_right: Annotated[float | None, typer.Option(
-        "--radius-right", help="The right wheel's radius [mm] if it differs.")] = None,
+        "--radius-right", help="The right wheel's radius \\[mm] if it differs.")] = None,
     wheel_right: Annotated[str | None, typer.Option(
         "--wheel-right", help="The right wheel's profile if it differs (a file or name).")]
     = None,
@@ -1216,17 +1216,17 @@ def contact(
         "--rail-right", help="The right rail's profile if it differs (a file or name).")]
     = None,
     gauge_depth: Annotated[float, typer.Option(
-        "--gauge-depth", help="Depth below the rails' top where the gauge is measured [mm].")]
+        "--gauge-depth", help="Depth below the rails' top where the gauge is measured \\[mm].")]
     = 14.0,
     y_max: Annotated[float, typer.Option("--y-max", help="Largest lateral displacement of "
-                                                         "the wheelset [mm].")] = 15.0,
+                                                         "the wheelset \\[mm].")] = 15.0,
     step: Annotated[float, typer.Option("--step", help="Step of the lateral displacement "
-                                                       "[mm].")] = 0.1,
+                                                       "\\[mm].")] = 0.1,
     two_point_tol: Annotated[float, typer.Option(
-        "--two-point-tol", help="Gap below which a second contact point is listed [mm].")]
+        "--two-point-tol", help="Gap below which a second contact point is listed \\[mm].")]
     = 0.01,
     yaw: Annotated[float, typer.Option(
-        "--yaw", help="Yaw angle of the wheelset [mrad], one for the whole table.")] = 0.0,
+        "--yaw", help="Yaw angle of the wheelset \\[mrad], one for the whole table.")] = 0.0,
     force: Annotated[bool, typer.Option(
         "--force", help="Replace the output folder if railforce wrote it.")] = False,
 ) -> None:
@@ -1328,28 +1328,28 @@ def conicity(
         "--delta-r", help="A delta r table instead of profiles: two columns, y and "
                           "delta r = r_left - r_right in mm (y left positive), header "
                           "optional.", show_default=False)] = None,
-    gauge: Annotated[float, typer.Option("--gauge", help="Track gauge [mm], at --gauge-depth "
+    gauge: Annotated[float, typer.Option("--gauge", help="Track gauge \\[mm], at --gauge-depth "
                                                          "below the rails' top.")] = 1435.0,
     b2b: Annotated[float, typer.Option("--b2b", help="Back-to-back distance of the wheels' "
-                                                     "inner faces [mm].")] = 1360.0,
+                                                     "inner faces \\[mm].")] = 1360.0,
     inclination: Annotated[str, typer.Option(
         "--inclination", help="Rail inclination: 1:40, 1:20 or 0.")] = "1:40",
     radius: Annotated[float, typer.Option("--radius", help="Nominal rolling radius of the "
-                                                           "wheels [mm].")] = 460.0,
+                                                           "wheels \\[mm].")] = 460.0,
     radius_right: Annotated[float | None, typer.Option(
-        "--radius-right", help="The right wheel's radius [mm] if it differs.")] = None,
+        "--radius-right", help="The right wheel's radius \\[mm] if it differs.")] = None,
     gauge_depth: Annotated[float, typer.Option(
-        "--gauge-depth", help="Depth below the rails' top where the gauge is measured [mm].")]
+        "--gauge-depth", help="Depth below the rails' top where the gauge is measured \\[mm].")]
     = 14.0,
-    low: Annotated[float, typer.Option("--from", help="Smallest amplitude [mm].")] = 1.0,
-    high: Annotated[float, typer.Option("--to", help="Largest amplitude [mm].")] = 6.0,
-    step: Annotated[float, typer.Option("--step", help="Step of the amplitudes [mm].")] = 0.1,
+    low: Annotated[float, typer.Option("--from", help="Smallest amplitude \\[mm].")] = 1.0,
+    high: Annotated[float, typer.Option("--to", help="Largest amplitude \\[mm].")] = 6.0,
+    step: Annotated[float, typer.Option("--step", help="Step of the amplitudes \\[mm].")] = 0.1,
     r0: Annotated[float | None, typer.Option(
-        "--r0", help="Rolling radius r0 for the wavelength [mm] (default: --radius, or 460 "
+        "--r0", help="Rolling radius r0 for the wavelength \\[mm] (default: --radius, or 460 "
                      "with --delta-r); the conicity does not depend on it.")] = None,
     contact_distance: Annotated[float | None, typer.Option(
         "--contact-distance", help="Distance 2 l0 between the contact points for the "
-                                   "wavelength [mm] (default: from the contact table at y = 0, "
+                                   "wavelength \\[mm] (default: from the contact table at y = 0, "
                                    "or 1500 with --delta-r); the conicity does not depend on "
                                    "it.")] = None,
     out: Annotated[Path | None, typer.Option(
@@ -1474,8 +1474,8 @@ def conicity(
                 f"(Annex C) {at3['regression']:.4f}, harmonic linearisation "
                 f"{at3['harmonic']:.4f}; kinematic wavelength {at3['wavelength']:.2f} m"))
         t = Table(title="equivalent conicity against amplitude", title_justify="left")
-        for col in ("amplitude [mm]", "integration", "regression", "harmonic",
-                    "wavelength [m]", "y1 .. y2 [mm]"):
+        for col in ("amplitude \\[mm]", "integration", "regression", "harmonic",
+                    "wavelength \\[m]", "y1 .. y2 \\[mm]"):
             t.add_column(col, justify="right")
 
         def cell(v, fmt):
@@ -1538,22 +1538,22 @@ def climb(
         "--out", "-o", help="Folder for climb.csv, climb-yq.png (and histories/).",
         show_default=False)],
     aoa: Annotated[str, typer.Option(
-        "--aoa", help="Angles of attack [mrad], comma-separated; positive: the flanging "
+        "--aoa", help="Angles of attack \\[mrad], comma-separated; positive: the flanging "
                       "wheel steers toward its rail.")] = "0,1,2,5,10,15,20",
     friction: Annotated[str, typer.Option(
         "--friction", help="Friction coefficients (tread and flange), comma-separated.")]
     = "0.3",
-    gauge: Annotated[float, typer.Option("--gauge", help="Track gauge [mm].")] = 1435.0,
-    b2b: Annotated[float, typer.Option("--b2b", help="Back-to-back distance [mm].")] = 1360.0,
+    gauge: Annotated[float, typer.Option("--gauge", help="Track gauge \\[mm].")] = 1435.0,
+    b2b: Annotated[float, typer.Option("--b2b", help="Back-to-back distance \\[mm].")] = 1360.0,
     inclination: Annotated[str, typer.Option(
         "--inclination", help="Rail inclination: 1:40, 1:20 or 0.")] = "1:40",
-    radius: Annotated[float, typer.Option("--radius", help="Nominal rolling radius [mm].")]
+    radius: Annotated[float, typer.Option("--radius", help="Nominal rolling radius \\[mm].")]
     = 460.0,
     load: Annotated[float, typer.Option("--load", help="Vertical load per wheel at rest, "
                                                        "the wheelset's weight included "
-                                                       "[kN].")] = 100.0,
-    speed: Annotated[float, typer.Option("--speed", help="Forward speed [m/s].")] = 10.0,
-    rate: Annotated[float, typer.Option("--rate", help="Rise of the lateral force [kN/s], "
+                                                       "\\[kN].")] = 100.0,
+    speed: Annotated[float, typer.Option("--speed", help="Forward speed \\[m/s].")] = 10.0,
+    rate: Annotated[float, typer.Option("--rate", help="Rise of the lateral force \\[kN/s], "
                                                        "10 .. 1000.")] = 100.0,
     creep: Annotated[str, typer.Option(
         "--creep", help="Creep forces: fastsim (Kalker's FASTSIM) or polach.")] = "fastsim",
