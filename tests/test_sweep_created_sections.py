@@ -30,3 +30,24 @@ def test_a_section_the_sweep_makes_is_the_sweeps_problem(tmp_path):
                   "contact.profiles.inclination"):
         assert field in text
     assert "the base case has no 'contact'" in text
+
+
+def test_a_problem_the_base_case_does_not_have_is_the_sweep_points(tmp_path):
+    # the base case is valid; the sweep's shorter distance leaves its defect unseen by the
+    # last wheelset, a problem of the defect's position: on 1ce1c6b reported as
+    # 'base.yaml:<line>: track.irregularities.0.position: ...', as if the base were wrong
+    base = short_case(distance="60 m")
+    base["track"]["irregularities"] = [{"type": "defect", "shape": "cosine",
+                                        "plane": "lateral", "rail": "both",
+                                        "amplitude": "6 mm", "length": "8 m",
+                                        "position": "20 m"}]
+    (tmp_path / "base.yaml").write_text(yaml.safe_dump(base))
+    sweep = tmp_path / "sweep.yaml"
+    sweep.write_text("title: short\nbase: base.yaml\npoints:\n"
+                     "  - {distance: \"60 m\"}\n  - {distance: \"30 m\"}\n")
+    with pytest.raises(CaseError) as info:
+        load_sweep(sweep)
+    [problem] = info.value.problems
+    assert (problem.file, problem.line, problem.path) == (str(sweep), 5, "points.1.distance")
+    assert problem.message.startswith("track.irregularities.0.position: the defect ends")
+    assert "distance=30 m" in problem.message

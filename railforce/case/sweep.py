@@ -936,6 +936,7 @@ def expand_cases(bases: list[tuple[BaseCase, str | None]], points: list[dict[str
     found: dict[tuple, list[int]] = {}
     cases: list[SweepCase] = []
     digests: dict[str, str | None] = {}
+    own: dict[int, set[str]] = {}  # id(base) -> the paths of the base case's own problems
     index = 0
     for base, case_file in bases:
         for pt, where in zip(points, point_lines, strict=True):
@@ -971,8 +972,13 @@ def expand_cases(bases: list[tuple[BaseCase, str | None]], points: list[dict[str
                                             lines=base.lines)
                 except CaseError as exc:
                     for problem in exc.problems:
-                        found.setdefault(_key(_relocate(problem, base, origin, sweep_source,
-                                                        created)), []).append(index)
+                        moved = _relocate(problem, base, origin, sweep_source, created)
+                        if moved is problem and problem.file == base.source and \
+                                problem.path not in _own_problem_paths(base, own):
+                            moved = _at_point(problem, pt, where, setting,
+                                              scenario_lines.get(name or "", {}), label,
+                                              sweep_source)
+                        found.setdefault(_key(moved), []).append(index)
                     bad = True
                 if not bad and resolved.contact.model == "profile":
                     for values, places in ((pt, where),
@@ -1059,6 +1065,31 @@ def _inputs(base: BaseCase, data: dict[str, Any], resolved: ResolvedCase,
         if digest is not None:
             out.append({"role": "measured", "file": os.path.normpath(path), "sha256": digest})
     return tuple(out)
+
+
+def _own_problem_paths(base: BaseCase, cache: dict[int, set[str]]) -> set[str]:
+    """The field paths of the problems the base case has on its own (resolved once)."""
+    if id(base) not in cache:
+        try:
+            resolve_case(copy.deepcopy(base.data), base_dir=base.base_dir, source=base.source,
+                         lines=base.lines)
+            cache[id(base)] = set()
+        except CaseError as exc:
+            cache[id(base)] = {p.path for p in exc.problems if p.file == base.source}
+    return cache[id(base)]
+
+
+def _at_point(problem: Problem, point: dict, point_places: dict, setting: dict,
+              setting_places: dict, label: str, sweep_source: str) -> Problem:
+    """A problem of a generated case that its base case does not have (a distance of a sweep
+    point too short for the base's defect): the sweep point's, at its first value's line,
+    with the case's field in the message."""
+    key = next(iter(point), None) or next(iter(setting), None)
+    where, line = (point_places.get(key) or setting_places.get(key) or (key or "", None)) \
+        if key is not None else ("", None)
+    return Problem(sweep_source, line, where, (
+        f"{problem.path}: {problem.message} (the base case alone has no such problem: it comes "
+        f"from this case's sweep values, {label})"))
 
 
 def _has_path(data: Any, path: Path_) -> bool:
