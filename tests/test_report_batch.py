@@ -572,3 +572,27 @@ def test_the_sensitivity_sweep_reads_as_an_answer(tmp_path):
     pdf = tmp_path / "s.pdf"
     info = render_report(folder, pdf, lang="en")
     assert info.pages <= 10 and info.refused == []
+
+
+def test_a_bracket_end_outside_the_models_range_is_said_on_page_one(run, tmp_path):
+    """The command line warns that the answer rests on a run outside the model's range
+    (search.json validity); on 1ce1c6b the search report's answer did not say it (only the
+    notes at the end)."""
+    copy = tmp_path / "search"
+    shutil.copytree(run.search, copy)
+    data = json.loads((copy / "search.json").read_text())
+    upper = data["upper"]
+    event = {"kind": "wheel_lift", "x_m": 27.0, "t_s": 0.675, "wheelset": "ws1",
+             "wheel": "left", "message": "wheel lift"}
+    data["validity"] = {"creep_above_friction": False, "outside_model_range": True,
+                        "governing": [{"role": "upper", "value": upper, "state": "violated",
+                                       "model_valid": False, "first_event": event}]}
+    (copy / "search.json").write_text(json.dumps(data))
+    _signed(copy)
+    for lang in ("en", "uk"):
+        L = Lang(lang)
+        ctx = build_search_context(copy, L, command="x", report_date=DAY)
+        said = [line for line in ctx["answer"]["lines"] if L.t("ev_short_wheel_lift") in line]
+        assert said, ctx["answer"]["lines"]
+        assert L.t("sr_role_upper") in said[0] and "ws1" in said[0] and L.t("left") in said[0]
+        assert L.qty(27.0, "m", 1) in said[0]

@@ -1197,6 +1197,22 @@ def build_search_context(folder: str | Path, lang: Lang, *, command: str, report
                 if n_total else t("b_answer_params_unknown")),
         creep=(t("b_answer_creep", k=L.num(n_creep, 0), n=L.num(len(done_evals), 0))
                if n_creep else t("b_answer_creep_none"))))
+    # the deciding evaluations that left the model's range (search.json validity), as the
+    # command line warns: a validity event is a violation or undetermined, never a pass
+    for g in ((data.get("validity") or {}).get("governing") or []):
+        ev = g.get("first_event") if isinstance(g, dict) else None
+        if not isinstance(g, dict) or g.get("model_valid") is not False or \
+                not isinstance(ev, dict):
+            continue
+        key = f"ev_short_{ev.get('kind')}"
+        where = ", ".join(t(str(ev[k])) if k == "wheel" and str(ev[k]) in TEXTS
+                          else str(ev[k]) for k in ("wheelset", "wheel") if ev.get(k))
+        lines.append(t("sr_outside_range", role=t(f"sr_role_{g.get('role')}")
+                       if f"sr_role_{g.get('role')}" in TEXTS else str(g.get("role")),
+                       value=q(g.get("value")),
+                       event=(f"{t(key) if key in TEXTS else ev.get('kind')} "
+                              f"{L.qty(_num(ev.get('x_m')), 'm', 1)}"
+                              + (f" ({where})" if where else ""))))
     lines.append(t("sr_caveat", scan=L.num(scan, 0), step=q(step),
                    per=L.num(_num(data.get("per_iteration")), 0)))
     crossings = []

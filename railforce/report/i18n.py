@@ -1734,6 +1734,17 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
               "{creep}."},
     "sr_change": {"en": "between {a} and {b}: {before} → {after}",
                   "uk": "між {a} і {b}: {before} → {after}"},
+    "sr_outside_range": {
+        "en": "{role}, {value}, left the model's range: {event}; nothing after it is "
+              "evaluated, and a validity event is a violation or undetermined, never a pass "
+              "(table 1).",
+        "uk": "{role}, {value}: модель вийшла за межі своєї застосовності — {event}; після "
+              "цього нічого не оцінюється, а подія виходу за межі — це порушення або "
+              "невизначеність, але ніколи не виконання (таблиця 1)."},
+    "sr_role_upper": {"en": "The upper end of the bracket", "uk": "Верхня межа інтервалу"},
+    "sr_role_passing": {"en": "The passing end of the bracket",
+                        "uk": "Межа інтервалу, де критерій виконано"},
+    "sr_role_evaluated": {"en": "An evaluation", "uk": "Розрахунок"},
     "sr_failed_evals_counted": {
         "en": "{n} evaluation(s) failed: each counts as undetermined, never as safe (table 1).",
         "uk": "Розрахунків, що не вдалися: {n}; кожен вважається невизначеним, а не безпечним "
