@@ -108,3 +108,18 @@ def test_uncertainty_quantiles_keep_a_lifted_wheel_infinite(tmp_path, monkeypatc
     with open(out / "samples.csv") as fh:
         lifted = [r for r in csv.DictReader(fh) if r["amplitude"] == "6 mm"]
     assert lifted and lifted[0]["derailment_yq_2m.value"] == "inf"
+
+
+def test_the_uncertainty_figure_says_how_many_runs_lifted():
+    import base64
+
+    rows = [{"role": "A", "derailment_yq_2m.value": v} for v in ("0.5", "0.6", "inf", "inf")]
+    rows += [{"role": "A", "wheel_unloading.value": "inf"}]   # every run lifted: still drawn
+    manifest = {"criteria": {"derailment_yq_2m": {"limit": 0.943},
+                             "wheel_unloading": {"limit": 0.6}}}
+    for lang in ("en", "uk"):
+        L = Lang(lang)
+        uri = report_uncertainty._fig_distributions(
+            manifest, rows, ["derailment_yq_2m", "wheel_unloading"], L)
+        svg = base64.b64decode(uri.split(",", 1)[1]).decode("utf-8")
+        assert L.t("u_inf_runs", n=2) in svg and L.t("u_inf_runs", n=1) in svg

@@ -93,6 +93,8 @@ _TEXTS: dict[str, dict[str, str]] = {
                  "uk": "виконано / порушено / не визначено"},
     "u_p": {"en": "P(violation) [95 % CI]", "uk": "P(порушення) [95 % ДІ]"},
     "u_q": {"en": "governing value q05 / q50 / q95", "uk": "визначальне значення q05 / q50 / q95"},
+    "u_inf_runs": {"en": "{n} run(s) at +∞ (a wheel lifted), not drawn",
+                   "uk": "розрахунків з +∞ (відрив колеса): {n}, не показано"},
     "u_limit": {"en": "limit", "uk": "границя"},
     "u_prob_note": {
         "en": "The interval is Clopper–Pearson (exact binomial), from the violated runs alone "
@@ -163,6 +165,13 @@ def _f(v: Any) -> float | None:
 
 def _pct(lang: Lang, x: float | None) -> str:
     return "–" if x is None else lang.pct(x, 1)
+
+
+def _infinite(v: Any) -> bool:
+    try:
+        return math.isinf(float(v))
+    except (TypeError, ValueError):
+        return False
 
 
 def _sig(lang: Lang, x: Any) -> str:
@@ -268,7 +277,8 @@ def _fig_distributions(manifest: dict, rows: list[dict], kinds: list[str], lang:
     from railforce.report.figures import to_data_uri
 
     prob = [r for r in rows if r.get("role") in ("A", "B")]
-    kinds = [k for k in kinds if any(_f(r.get(f"{k}.value")) is not None for r in prob)]
+    kinds = [k for k in kinds if any(_f(r.get(f"{k}.value")) is not None
+                                     or _infinite(r.get(f"{k}.value")) for r in prob)]
     if not kinds or not prob:
         return None
     n = len(kinds)
@@ -286,6 +296,10 @@ def _fig_distributions(manifest: dict, rows: list[dict], kinds: list[str], lang:
         lim = _f(limit if not isinstance(limit, dict) else limit.get("q50"))
         if finite.size:
             ax.hist(finite, bins=min(20, max(5, finite.size // 2)), color="#4c72b0")
+        lifted = sum(1 for r in prob if _infinite(r.get(f"{kind}.value")))
+        if lifted:  # a lifted wheel's Y/Q, +inf: not a bar, but never left out unsaid
+            ax.text(0.98, 0.92, lang.t("u_inf_runs", n=lifted), transform=ax.transAxes,
+                    ha="right", va="top", fontsize=6.5, color="#c44e52")
         if lim is not None:
             ax.axvline(lim, color="#c44e52", linestyle="--", linewidth=1.2)
         ax.set_title("\n".join(textwrap.wrap(_criterion(kind, lang), 48)), fontsize=7)
