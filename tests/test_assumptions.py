@@ -126,3 +126,18 @@ def test_the_report_lists_xi_b3_and_the_friction_coefficients():
     assert "μ = 0.30 on the flange" in en["Friction coefficients"]
     uk = verdict_texts(block, Lang("uk"), n_criteria=1)["facts"]
     assert any("ξ = 0,6" in f["value"] for f in uk)
+
+
+def test_with_profile_contact_the_flange_friction_also_limits_the_flanges_creep():
+    # on 1ce1c6b page 1 said the flange's mu entered Nadal's limit and the 1520 mm
+    # coefficient only, while profile contact saturates the flange's creep forces with it
+    block = {"status": "satisfied", "assumptions": {
+        "creep_law": "kalker", "saturation": "polach", "contact_model": "profile",
+        "profiles": {"wheel": "S1002", "rail": "60E1", "inclination": 0.025},
+        "friction_tread": 0.25, "friction_flange": 0.3}}
+    for lang in ("en", "uk"):
+        L = Lang(lang)
+        facts = {f["label"]: f["value"]
+                 for f in verdict_texts(block, L, n_criteria=1)["facts"]}
+        assert facts[L.t("v_friction")] == L.t("v_friction_text_profile",
+                                                 tread=L.num(0.25, 2), flange=L.num(0.3, 2))

@@ -1539,6 +1539,11 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
               "(Nadal's limit, the 1520 mm coefficient of stability)",
         "uk": "μ = {tread} по поверхні катання (насичення крипу), μ = {flange} по гребеню "
               "(границя Надаля, коефіцієнт стійкості для колії 1520 мм)"},
+    "v_friction_text_profile": {
+        "en": "μ = {tread} on the tread (creep saturation), μ = {flange} on the flange (the "
+              "flange's creep forces, Nadal's limit, the 1520 mm coefficient of stability)",
+        "uk": "μ = {tread} по поверхні катання (насичення крипу), μ = {flange} по гребеню "
+              "(сили крипу гребеня, границя Надаля, коефіцієнт стійкості для колії 1520 мм)"},
     "v_eq20": {"en": "ξ and b3 of (20)", "uk": "ξ і b3 у (20)"},
     "v_eq20_text": {
         "en": "ξ = {xi} ({xi_why}), b3 = {b3} ({b3_why}); (20) is compared with the model's "

@@ -940,7 +940,10 @@ def verdict_texts(block: dict, lang: Lang, *, n_criteria: int) -> dict:
     elif a.get("contact_model") == "conicity":
         facts.append(("v_contact", t("v_contact_conicity")))
     if a.get("friction_flange") is not None:  # older summaries do not record these
-        facts.append(("v_friction", t("v_friction_text", tread=L.num(a["friction_tread"], 2),
+        # with profile contact the flange's friction also limits its own creep forces
+        key = ("v_friction_text_profile" if a.get("contact_model") == "profile"
+               else "v_friction_text")
+        facts.append(("v_friction", t(key, tread=L.num(a["friction_tread"], 2),
                                       flange=L.num(a["friction_flange"], 2))))
     if isinstance(a.get("eq20"), dict):
         e = a["eq20"]
