@@ -257,6 +257,12 @@ def _maxima(run, vehicle) -> tuple[list[WheelsetMaxima], list[str]]:
     out = []
     over_friction: list[tuple[str, float]] = []  # (wheel, creep / mu Q): one warning
     lifted: list[str] = []
+    # profile contact: the tables cover -W_RANGE .. +W_RANGE of outward displacement; past
+    # the outer end the flange holds the wheel (the penetration), past the inner end (a
+    # gauge widened, a rail pushed aside) the tread's geometry is only continued linearly
+    profile = getattr(case.contact, "model", "conicity") == "profile"
+    beyond: list[str] = []
+    from railforce.contact.tables import W_RANGE as table_range
     for i, name in enumerate(run.wheelsets):
         geo = vehicle.frame_force_geometry[i]
         wheels = {}
@@ -285,6 +291,10 @@ def _maxima(run, vehicle) -> tuple[list[WheelsetMaxima], list[str]]:
                 over_friction.append((f"{name} {side}", float(util.max())))
             if q.size and q.min() <= 0:
                 lifted.append(f"{name} {side}")
+            if profile and win.any():
+                w_min = float(h["outward"][win, i, j].min())
+                if w_min < -table_range - 1e-6:
+                    beyond.append(f"{name} {side} ({w_min * 1e3:.1f} mm)")
         out.append(WheelsetMaxima(
             name=name, bogie_frame=geo["frame"],
             position_in_bogie="leading" if geo["a1"] > 0 else "trailing",
@@ -308,6 +318,14 @@ def _maxima(run, vehicle) -> tuple[list[WheelsetMaxima], list[str]]:
     if lifted:
         warnings.append(f"wheel lift (Q <= 0) on the wheels {', '.join(lifted)}; the model "
                         "is not valid beyond the first lift")
+    if beyond:
+        warnings.append(
+            f"the wheels {', '.join(beyond)} moved inward against their rails past the "
+            f"contact tables' {-table_range * 1e3:.0f} mm (a gauge widened, a rail pushed "
+            "aside): there the tread contact's rolling radius, contact angle and creep "
+            "coefficients are continued linearly from the tables' last rows, not computed "
+            "from the profiles (docs/model.md 4.2); the results there rest on that "
+            "extrapolation")
     return out, warnings
 
 
