@@ -355,26 +355,47 @@ def _fmt(v) -> str:
     return "" if not math.isfinite(v) else f"{v:.6g}"
 
 
-def figure(rows: list[dict], path, title: str) -> None:
-    """Y/Q at climb against the angle of attack, with Nadal's value, per friction."""
+#: the legend of the runs that did not derail (open markers in the figure)
+NOT_DERAILED_LABEL = ("open: did not derail up to 400 kN (Y/Q at the largest flange angle "
+                      "reached, not a climb)")
+
+
+def _figure(rows: list[dict], title: str):
+    """The figure of :func:`figure`: a run that did not derail is drawn with an open marker
+    and said in the legend, since its Y/Q is not a climb's (at a negative angle of attack
+    the flange can hold Y/Q 3.6 up to 400 kN and was drawn as 'Y/Q at climb' 3.6)."""
     from matplotlib.figure import Figure
 
     fig = Figure(figsize=(7.0, 4.6), dpi=110)
     ax = fig.subplots()
+    open_drawn = False
     for k, mu in enumerate(sorted({r["mu"] for r in rows})):
         rr = sorted((r for r in rows if r["mu"] == mu), key=lambda r: r["aoa_mrad"])
         a = [r["aoa_mrad"] for r in rr]
-        ax.plot(a, [r["yq_climb"] for r in rr], "o-", color=f"C{k}",
-                label=f"simulated, mu = {mu:g}")
-        ax.plot(a, [r["nadal"] for r in rr], "--", color=f"C{k}",
-                label=f"Nadal, max flange angle, mu = {mu:g}")
+        ax.plot(a, [r["yq_climb"] for r in rr], "-", color=f"C{k}")
+        done = [r for r in rr if r.get("derailed")]
+        held = [r for r in rr if not r.get("derailed")]
+        ax.plot([r["aoa_mrad"] for r in done], [r["yq_climb"] for r in done], "o",
+                color=f"C{k}", label=f"simulated, mu = {mu:g}")
+        if held:
+            ax.plot([r["aoa_mrad"] for r in held], [r["yq_climb"] for r in held], "o",
+                    color=f"C{k}", markerfacecolor="white",
+                    label=None if open_drawn else NOT_DERAILED_LABEL)
+            open_drawn = True
+        ax.plot(a, [r["nadal"] for r in rr], "--", color=f"C{k}", marker="_",
+                markersize=12, label=f"Nadal, max flange angle, mu = {mu:g}")
     ax.set_xlabel("angle of attack [mrad] (flanging wheel toward its rail)")
     ax.set_ylabel("Y/Q of the flanging wheel at climb")
     ax.set_title(title, fontsize=9)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, format="png", metadata={"Software": None})
+    return fig
+
+
+def figure(rows: list[dict], path, title: str) -> None:
+    """Y/Q at climb against the angle of attack, with Nadal's value, per friction."""
+    _figure(rows, title).savefig(path, format="png", metadata={"Software": None})
 
 
 #: Frames of a climb's animation, and its frame rate [1/s].
