@@ -102,11 +102,19 @@ def validate(
     """Check case or sweep files without simulating: print OK and the hash, or every problem.
 
     A file with a top-level 'base' or 'cases' is a sweep file: its cases are counted, then
-    expanded and every case it generates is checked, as 'railforce batch' would.
+    expanded and every case it generates is checked, as 'railforce batch' would. A case on
+    profile contact also gets its contact tables' geometry computed (cached for the run), so
+    profiles that do not fit the track (a wheelset too wide for its gauge) fail here.
     """
     from railforce.case import load_case, load_vehicle_file
     from railforce.case.sweep import is_sweep_data, sweep_from_data
     from railforce.case.yamlio import read_yaml_file
+
+    def check_profile_fit(cases):  # the simulation's modules only for profile cases
+        if any(getattr(c.contact, "model", "conicity") == "profile" for c in cases):
+            from railforce.simulation import check_profile_fit as check
+
+            check(cases)
 
     bad = 0
     for path in files:
@@ -120,10 +128,12 @@ def validate(
                     plan = sweep_from_data(doc.data, base_dir=Path(path).parent,
                                            source=doc.source, lines=doc.lines,
                                            max_cases=max_cases)
+                    check_profile_fit([c.case for c in plan.cases])
                     summary = (f"sweep {plan.title}, {len(plan.cases)} case"
                                f"{'s' * (len(plan.cases) != 1)}, sha256 {plan.sha256[:12]}")
                 else:
                     resolved = load_case(path)
+                    check_profile_fit([resolved])  # do its profiles fit its track?
                     summary = f"{resolved.title}, sha256 {resolved.sha256[:12]}"
         except RailforceError as error:
             bad += 1

@@ -234,18 +234,19 @@ def _params(cases) -> BatchParameters:
     )
 
 
-def _contact_tables(cases):
-    """The profile contact tables of a batch's cases; a case whose profiles give no table
-    (the wheelset does not fit between its rails: a flange touches with the wheelset centred;
-    no tread contact) is a case error naming its contact.profiles, not a traceback."""
+def _contact_tables(cases, flange: bool = True):
+    """The profile contact tables of a batch's cases (``flange``: with the flange contacts'
+    FASTSIM tables); a case whose profiles give no table (the wheelset does not fit between
+    its rails: a flange touches with the wheelset centred; no tread contact) is a case error
+    naming its contact.profiles, not a traceback."""
     try:
-        return tables_for_cases(cases)
+        return tables_for_cases(cases, flange=flange)
     except ValueError as err:
         bad = cases
         if len(cases) > 1:  # which case: the others' tables are cached, so this is cheap
             for c in cases:
                 try:
-                    tables_for_cases([c])
+                    tables_for_cases([c], flange=False)
                 except ValueError:
                     bad = [c]
                     break
@@ -261,6 +262,15 @@ def _contact_tables(cases):
                      "wheelset does not sit on its treads between its rails (check "
                      "contact.profiles.back_to_back, .gauge and the profiles; "
                      "docs/profiles.md)"))]) from None
+
+
+def check_profile_fit(cases) -> None:
+    """Raise the case error of :func:`_contact_tables` if the profiles of a case on profile
+    contact give no contact table (what ``railforce validate`` checks without simulating; the
+    tables are cached, so a later run does not compute them again)."""
+    profile = [c for c in cases if getattr(c.contact, "model", "conicity") == "profile"]
+    if profile:
+        _contact_tables(profile, flange=False)
 
 
 #: Grid of the sampled design geometry [m]: curvature and cant change over tens of metres, and

@@ -30,3 +30,18 @@ def test_a_wheelset_too_wide_for_its_gauge_is_a_case_error(tmp_path):
     assert "wide.yaml: contact.profiles:" in text
     assert "back-to-back distance 1500 mm" in text and "gauge 1520 mm" in text
     assert not out.exists()
+
+
+def test_validate_refuses_a_wheelset_too_wide_for_its_gauge(tmp_path):
+    """``railforce validate`` builds the profile tables' geometry (cached), so a pair that does
+    not fit fails there, with the same message, before any simulation (on 5c0b41a it said OK)."""
+    case = short_case(contact={"profiles": {"wheel": "S1002", "rail": "R65",
+                                            "inclination": "1:20",
+                                            "back_to_back": "1500 mm"}})
+    path = tmp_path / "wide.yaml"
+    path.write_text(yaml.safe_dump(case))
+    res = runner.invoke(app, ["validate", str(path)])
+    assert res.exit_code == 1, res.output
+    text = " ".join(res.output.split())
+    assert "FAIL" in text and "wide.yaml: contact.profiles:" in text
+    assert "give no contact table" in text
