@@ -326,7 +326,32 @@ def _maxima(run, vehicle) -> tuple[list[WheelsetMaxima], list[str]]:
             "coefficients are continued linearly from the tables' last rows, not computed "
             "from the profiles (docs/model.md 4.2); the results there rest on that "
             "extrapolation")
+    warnings.extend(contact_input_warnings(case))
     return out, warnings
+
+
+#: A profile gauge further than this from the track's gauge is named (the tolerance of the
+#: default profiles' gauges, docs/case-format.md 4.4.1) [m].
+GAUGE_MISMATCH = 0.030
+
+
+def contact_input_warnings(case) -> list[str]:
+    """Contact inputs a case gives that its run does not use as the file suggests: profiles on
+    the conicity model (they change no result), and profiles placed at a gauge far from the
+    track's (``contact.profiles.gauge`` against ``track.gauge``)."""
+    out = []
+    profiles = getattr(case.contact, "profiles", None)
+    if profiles is None:
+        return out
+    if getattr(case.contact, "model", "conicity") != "profile":
+        out.append("contact.profiles is given but the contact model is the article's conicity "
+                   "model (contact.model: conicity): the profiles change no result here")
+    elif profiles.gauge is not None and abs(profiles.gauge - case.track.gauge) > GAUGE_MISMATCH:
+        out.append(f"contact.profiles.gauge {profiles.gauge * 1e3:.6g} mm is "
+                   f"{abs(profiles.gauge - case.track.gauge) * 1e3:.6g} mm from track.gauge "
+                   f"{case.track.gauge * 1e3:.6g} mm: the contact geometry uses the profiles' "
+                   "gauge, the cant base and the default profiles the track's")
+    return out
 
 
 def _creep_check(verdict, maxima, contact) -> tuple[CreepCheck, ...]:

@@ -45,3 +45,20 @@ def test_validate_refuses_a_wheelset_too_wide_for_its_gauge(tmp_path):
     text = " ".join(res.output.split())
     assert "FAIL" in text and "wide.yaml: contact.profiles:" in text
     assert "give no contact table" in text
+
+
+def test_contact_inputs_the_run_does_not_use_as_written_are_named():
+    """Profiles given to a case on the conicity model change no result; a profile gauge far
+    from the track's is probably a typo: both are warnings in the result (on 292115b: none)."""
+    from railforce.case import resolve_case
+    from railforce.evaluation import contact_input_warnings
+
+    profiles = {"wheel": "GOST-10791-new", "rail": "R65", "inclination": "1:20"}
+    con = resolve_case(short_case(contact={"model": "conicity", "creep_law": "paper",
+                                           "profiles": profiles}))
+    assert any("change no result" in w for w in contact_input_warnings(con))
+    far = resolve_case(short_case(contact={"profiles": {**profiles, "gauge": "1605 mm"}}))
+    text = " ".join(contact_input_warnings(far))
+    assert "1605 mm is 85 mm from track.gauge 1520 mm" in text
+    near = resolve_case(short_case(contact={"profiles": {**profiles, "gauge": "1530 mm"}}))
+    assert contact_input_warnings(near) == []
