@@ -545,12 +545,25 @@ def test_evaluate_many_equals_evaluate_at_each_time():
         for key in set(many) - set(ref_many):
             assert key in ("curvature", "cant_angle", "unbalanced_acceleration"), key
             assert not np.any(many[key]), key
+        # both solve the fixed point of the wheel loads to LOAD_TOLERANCE of the axle load, by
+        # different iterations (Newton's method compiled, the secant method in the reference):
+        # the forces agree to that tolerance, not to round-off
+        from railforce.solver.model import LOAD_TOLERANCE
+
+        f_tol = 2.0 * LOAD_TOLERANCE * model.q0.sum(axis=-1).max()  # [N]
+        forces = {"frame_force", "frame_force_total", "sum_y", "creep_lateral",
+                  "creep_longitudinal", "flange_horizontal", "directing_force", "wheel_load",
+                  "tread_load", "lateral_force"}
+
+        def atol(key, f_tol=f_tol, forces=forces):
+            return max(f_tol, 1e-9) if key in forces else 1e-9
+
         for key, arr in ref_many.items():
-            np.testing.assert_allclose(many[key], arr, rtol=1e-11, atol=1e-9, err_msg=key)
+            np.testing.assert_allclose(many[key], arr, rtol=1e-11, atol=atol(key), err_msg=key)
         for k, tk in enumerate(t[::25]):
             one = ref.evaluate(tk, X[25 * k], full=True)
             for key, arr in one.items():
-                np.testing.assert_allclose(many[key][25 * k], arr, rtol=1e-11, atol=1e-9,
+                np.testing.assert_allclose(many[key][25 * k], arr, rtol=1e-11, atol=atol(key),
                                            err_msg=key)
         if contact:  # the flange contact was part of the comparison
             assert np.abs(many["directing_force"]).max() > 0

@@ -104,18 +104,7 @@ def saturation(force, normal, friction, mode):
     ``F = (2 mu N / pi) (eps / (1 + eps^2) + arctan eps)``, ``eps = pi u / 4``. Both keep the
     slope at zero creep (factor -> 1) and never exceed ``mu N``; a wheel without load has none.
     """
-    if mode == SAT_NONE:
-        return 1.0
-    limit = friction * normal
-    if limit <= 0.0:
-        return 0.0
-    u = force / limit
-    if mode == SAT_SHEN_HEDRICK_ELKINS:
-        return 1.0 - u / 3.0 + u * u / 27.0 if u < 3.0 else 1.0 / u
-    eps = 0.25 * math.pi * u  # Polach
-    if eps < 1e-4:
-        return 1.0 - (2.0 / 3.0) * eps * eps
-    return (eps / (1.0 + eps * eps) + math.atan(eps)) / (2.0 * eps)
+    return saturation_slope(force, normal, friction, mode)[0]
 
 
 @jit
@@ -127,12 +116,55 @@ def creep_forces(tread_load, lateral_creepage, longitudinal_creepage, c_x, c_y, 
     (8)/(9) ``F_x = K_x xi_x``, Eq. (7) ``F_y = -K_y xi_y`` (the force opposes the slip); the
     resultant saturated at ``mu Q``. Returns ``(F_y, F_x, K_y)`` (``K_y`` unsaturated).
     """
+    fy, fx, k_y, _, _ = creep_forces_slope(tread_load, lateral_creepage, longitudinal_creepage,
+                                           c_x, c_y, exponent, sat_mode, friction)
+    return fy, fx, k_y
+
+
+@jit
+def saturation_slope(force, normal, friction, mode):
+    """:func:`saturation` ``s(u)`` and ``u ds/du``, ``u = |F_lin| / (mu N)``: the factor's
+    logarithmic slope, for the derivative of the creep forces with respect to the load.
+
+    Shen-Hedrick-Elkins: ``u s' = -u/3 + 2 u^2/27`` (``u < 3``), ``-1/u`` beyond; Polach,
+    ``eps = pi u / 4``: ``d/d eps (eps / (1 + eps^2) + arctan eps) = 2 / (1 + eps^2)^2``, so
+    ``u s' = 1 / (1 + eps^2)^2 - s``. The factor is computed as in :func:`saturation`."""
+    if mode == SAT_NONE:
+        return 1.0, 0.0
+    limit = friction * normal
+    if limit <= 0.0:
+        return 0.0, 0.0
+    u = force / limit
+    if mode == SAT_SHEN_HEDRICK_ELKINS:
+        if u < 3.0:
+            return 1.0 - u / 3.0 + u * u / 27.0, -u / 3.0 + 2.0 * u * u / 27.0
+        return 1.0 / u, -1.0 / u
+    eps = 0.25 * math.pi * u  # Polach
+    if eps < 1e-4:
+        return 1.0 - (2.0 / 3.0) * eps * eps, -(4.0 / 3.0) * eps * eps
+    s = (eps / (1.0 + eps * eps) + math.atan(eps)) / (2.0 * eps)
+    d = 1.0 + eps * eps
+    return s, 1.0 / (d * d) - s
+
+
+@jit
+def creep_forces_slope(tread_load, lateral_creepage, longitudinal_creepage, c_x, c_y,
+                       exponent, sat_mode, friction):
+    """:func:`creep_forces` (the same values) and the derivatives of ``F_y`` and ``F_x`` with
+    respect to the tread load: ``(F_y, F_x, K_y, dF_y/dQ, dF_x/dQ)``.
+
+    ``F = F_lin s(u)`` with ``F_lin ~ Q^p`` and ``u = |F_lin| / (mu Q) ~ Q^(p-1)``, so
+    ``dF/dQ = (F_lin / Q) (p s + (p - 1) u s'(u))``; 0 for a wheel without load."""
     load = load_power(tread_load, exponent)
     k_y = c_y * load
     fy = -k_y * lateral_creepage
     fx = c_x * load * longitudinal_creepage
-    sat = saturation(math.sqrt(fx * fx + fy * fy), tread_load, friction, sat_mode)
-    return fy * sat, fx * sat, k_y
+    sat, usat = saturation_slope(math.sqrt(fx * fx + fy * fy), tread_load, friction, sat_mode)
+    if tread_load > 0.0:
+        gain = (exponent * sat + (exponent - 1.0) * usat) / tread_load
+    else:
+        gain = 0.0
+    return fy * sat, fx * sat, k_y, fy * gain, fx * gain
 
 
 @jit
@@ -203,12 +235,13 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
     ``curvature``: the track's at the wheelset (its frame turns at ``v kappa``). The
     wheel loads carry the roll moment ``r0 sum(Y)``, and ``sum(Y) = G(sum(Y))`` depends on them
     (normal components ``-Q tan(delta)``, ``K ~ Q^p``, saturation at ``mu Q``): the fixed point
-    is solved per wheelset by a safeguarded secant method [4]. The first step from ``S = 0``
-    is the chord with the slope of the linear part, ``x = r0 (tan d_L + tan d_R) / (2 l0)``
-    over the loaded wheels, which solves the linear part exactly (``S = G(0) / (1 - x)``);
-    then secant steps; once the residual has changed sign, a step that leaves the bracket or
-    does not halve it is replaced by bisection. It stops when the residual is at most
-    ``load_tol`` times the static axle load, after at most ``load_passes`` evaluations.
+    is solved per wheelset by Newton's method from ``S = 0``, with the exact slope
+    ``G' = r0 / (2 l0) (tan d_L + tan d_R + dF_y,R/dQ_R - dF_y,L/dQ_L)`` over the loaded
+    wheels (the creep forces' own load dependence from :func:`creep_forces_slope`); once the
+    residual has changed sign, a step that leaves the bracket or does not halve it is
+    replaced by bisection [4]. It stops when the residual is at most ``load_tol`` times the
+    static axle load, after at most ``load_passes`` evaluations: three on the benchmark's
+    case on average, where the secant method took four (docs/performance.md, section 5.2).
 
     With ``full`` the per-wheel quantities are written into ``out[row]`` (``out`` of shape
     ``(rows, len(WHEEL_FIELDS), 2)``): the wheel loads are those in equilibrium with the
@@ -261,16 +294,19 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
     shift = ((q0_l + q0_r + q_sum) * (y - 0.5 * (eta_l + eta_r))
              + 0.5 * (w_l + w_r) * (q0_l - q0_r))
     s_y = 0.0
-    s_old = r_old = pos = neg = math.nan
+    r_old = pos = neg = math.nan
     y_l = y_r = fy_l = fy_r = fx_l = fx_r = k_l = k_r = qt_l = qt_r = 0.0
+    inv_arm = 1.0 / arm
+    lever = r0 * inv_arm  # d(Q_R - Q_L) / d sum(Y)
+    creepage = slip_y / speed
     for _ in range(load_passes):
-        q_diff = (roll_load - r0 * s_y + shift) / arm
+        q_diff = (roll_load - r0 * s_y + shift) * inv_arm
         qt_l = q0_l + 0.5 * (q_sum + q_diff) - vfl_l  # tread loads (the flange carries its
         qt_r = q0_r + 0.5 * (q_sum - q_diff) - vfl_r  # share)
-        fy_l, fx_l, k_l = creep_forces(qt_l, slip_y / speed, xi_l, cx_l, cy_l, exponent,
-                                       sat_mode, friction)  # Eq. (6), (7)
-        fy_r, fx_r, k_r = creep_forces(qt_r, slip_y / speed, xi_r, cx_r, cy_r, exponent,
-                                       sat_mode, friction)
+        fy_l, fx_l, k_l, dfy_l, _ = creep_forces_slope(
+            qt_l, creepage, xi_l, cx_l, cy_l, exponent, sat_mode, friction)  # Eq. (6), (7)
+        fy_r, fx_r, k_r, dfy_r, _ = creep_forces_slope(
+            qt_r, creepage, xi_r, cx_r, cy_r, exponent, sat_mode, friction)
         # lateral force of the rail on the wheel (the flange's friction: 0 in the conicity
         # model)
         y_l = fy_l - max(qt_l, 0.0) * sl_l - h_l + ft_l * cosf_l
@@ -282,16 +318,13 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
             pos = s_y
         if res < 0.0:
             neg = s_y
-        if r_old == r_old and res != r_old:  # secant
-            step = s_y - res * (s_y - s_old) / (res - r_old)
-        else:  # chord with the slope of the normal components
-            slope = r0 * ((sl_l if qt_l > 0.0 else 0.0)
-                          + (sl_r if qt_r > 0.0 else 0.0)) / (2.0 * arm)
-            step = s_y + res / (1.0 - slope)
+        # Newton: G' = r0 / (2 arm) (d y_R / d Q_R - d y_L / d Q_L)
+        slope = 0.5 * lever * ((sl_l if qt_l > 0.0 else 0.0) + (sl_r if qt_r > 0.0 else 0.0)
+                               + dfy_r - dfy_l)
+        step = s_y + res / (1.0 - slope)
         if pos == pos and neg == neg and (not (step - pos) * (step - neg) < 0.0
                                           or abs(res) > 0.5 * abs(r_old)):
             step = 0.5 * (pos + neg)  # bisection of the bracket
-        s_old = s_y
         r_old = res
         s_y = step
     sum_y = y_l + y_r

@@ -39,11 +39,11 @@ from railforce.contact.tables import ProfileTables
 from railforce.track.design import DesignTrack
 from railforce.track.excitation import SinusoidSet
 
-#: The wheel loads and the lateral forces are solved as one fixed point per wheelset: the
-#: iteration stops when the residual G(sum(Y)) - sum(Y) is at most LOAD_TOLERANCE times the
-#: static axle load (the loads used and the loads in equilibrium with the forces then differ by
-#: at most r0 / (2 l0) of that), after at most LOAD_PASSES evaluations of the forces. The
-#: compiled kernel reads both from here.
+#: The wheel loads and the lateral forces are solved as one fixed point per wheelset (Newton's
+#: method, railforce.contact.wheel.wheelset_contact): the iteration stops when the residual
+#: G(sum(Y)) - sum(Y) is at most LOAD_TOLERANCE times the static axle load (the loads used and
+#: the loads in equilibrium with the forces then differ by at most r0 / (2 l0) of that), after
+#: at most LOAD_PASSES evaluations of the forces. The compiled kernel reads both from here.
 LOAD_TOLERANCE = 1e-12
 LOAD_PASSES = 40
 
