@@ -19,7 +19,8 @@ dopri5 rtol 1e-6, atol 1e-9, max step 1 ms, output every 2 ms, 10 s simulated pe
 (d) accuracy: peak frame and directing forces of the 100-case batch against a run with 100x
     tighter tolerances (rtol 1e-8, atol 1e-11);
 (e) the one case of (a) under each creep law (paper, paper + Polach, Kalker, Kalker + Polach),
-    and with profile contact (GOST 10791 on R65 1:20, Kalker + Polach at each contact point):
+    and with profile contact (the tables of samples/dpkr2-profiles.yaml as a simulation makes
+    them: GOST 10791 on R65 1:20, Kalker + Polach at each contact point, FASTSIM at the flange):
     wall time and its ratio to the paper's law, measured in the same run;
 (f) the one case of (a) entering a 600 m curve with 150 mm cant, against straight track in the
     same run, and the evaluation of its stored histories (every force at every output time).
@@ -186,8 +187,9 @@ def bench_creep_laws(veh, quick):
         wall, _, res = best_of(lambda fast=fast, X0=X0: fast.integrate(X0, t_out, **SOLVER), 3)
         rows[name] = dict(wall_s=wall, rtf=duration / wall, steps=res.steps,
                           us_per_rhs=1e6 * wall / res.rhs_evaluations)
-    # the same case with profile contact (GOST 10791 new on R65 1:20, 1520 / 1440 mm):
-    # Kalker at each contact point, Polach on tread and flange
+    # the same case with profile contact (GOST 10791 new on R65 1:20, 1520 / 1440 mm, the tables
+    # of samples/dpkr2-profiles.yaml):
+    # Kalker at each contact point, Polach on the tread, FASTSIM (its tables) at the flange
     creep = dataclasses.replace(base.creep, law=np.array([1]), saturation=np.array([2]))
     params = dataclasses.replace(base, creep=creep, contact_tables=profile_tables(veh))
     fast = FastBatchedModel(veh, params)
@@ -204,28 +206,18 @@ def bench_creep_laws(veh, quick):
 
 
 def profile_tables(veh):
-    """The contact tables of the shipped 1520 mm profiles for every wheel of ``veh``."""
-    from railforce.contact.profile_geometry import ContactSetup, wheel_on_rail
-    from railforce.contact.profiles import shipped_profile
-    from railforce.contact.tables import (
-        W_RANGE,
-        W_STEP,
-        ProfileTables,
-        contact_position,
-        wheel_table,
-    )
+    """The contact tables users run, for every wheel of ``veh``: those of
+    samples/dpkr2-profiles.yaml (GOST 10791 new on R65 1:20, 1520 / 1440 mm, Kalker's full
+    coefficients, the flange's FASTSIM tables at mu 0.3, the friction of
+    :meth:`CreepParameters.paper`), made by railforce.contact.tables.tables_for_cases as a
+    simulation makes them (with the wheelset's roll in the tables)."""
+    from railforce.case import load_case
+    from railforce.contact.tables import tables_for_cases
 
-    wheel, rail = shipped_profile("GOST-10791-new"), shipped_profile("R65")
-    r0 = float(np.atleast_1d(veh.radius)[0])
-    setup = ContactSetup(wheel_left=wheel, wheel_right=wheel, rail_left=rail, rail_right=rail,
-                         gauge=1.520, back_to_back=1.440, inclination=1 / 20, radius_left=r0,
-                         radius_right=r0)
-    sides = [wheel_on_rail(setup, side) for side in ("left", "right")]
-    data = np.stack([wheel_table(s, r0, 210e9, 0.28) for s in sides])
-    index = np.zeros((1, veh.n_wheelsets, 2), np.int64)
-    index[..., 1] = 1
-    half = np.full((1, veh.n_wheelsets), 0.5 * sum(contact_position(s) for s in sides))
-    return ProfileTables(data, -W_RANGE, W_STEP, index, half)
+    tables = tables_for_cases([load_case(ROOT / "samples" / "dpkr2-profiles.yaml")])
+    if tables.index.shape[1] != veh.n_wheelsets:
+        raise ValueError("samples/dpkr2-profiles.yaml is not the benchmark's vehicle")
+    return tables
 
 
 def bench_curve(veh, quick):
@@ -363,12 +355,8 @@ def bench_batch_profile(veh, speed, amp, sub, t_out, conicity):
     conicity model and the paper's law: the numpy path has no profile contact)."""
     import dataclasses
 
-    from railforce.contact.tables import ProfileTables
-
     n = speed.size
-    one = profile_tables(veh)
-    tables = ProfileTables(one.data, one.w0, one.dw, np.repeat(one.index, n, axis=0),
-                           np.repeat(one.half_distance, n, axis=0))
+    tables = profile_tables(veh).subset(np.zeros(n, int))  # every case on the same tables
     base = parameters(speed, amp)
     creep = dataclasses.replace(base.creep, law=np.ones(n, np.int64),
                                 saturation=np.full(n, 2, np.int64))
