@@ -2,9 +2,10 @@
 # wheel on R65 rails inclined 1:20: the reference for samples/dpkr2-defect-worn.yaml, which
 # runs the same defect with the leading wheelset's wheels worn (issue 13, item 5; the comparison
 # in docs/validation.md 1h). Contact from the profiles, Kalker + Polach at every contact point.
-# Measured 2026-12-17 (railforce 0.6.0: the tables with the wheelset's roll and the ellipses
-# with cos(delta)/r), maxima over the whole run: directing force (simulated flange force) ws1
-# 72.04 kN, ws2 31.90, ws3 72.38, ws4 31.69 kN; raw Y/Q ws1 0.689; Y/Q over 2 m (EN 14363) ws1 left 0.443, governing ws3 left 0.451
+# Measured 2026-12-17 (railforce 0.7.0: the flange's spin, the wheelset rolling freely),
+# maxima over the whole run: directing force (simulated flange force) ws1
+# 73.48 kN, ws2 35.62, ws3 74.15, ws4 35.61 kN; raw Y/Q ws1 0.695; Y/Q over 2 m (EN 14363) ws1
+# left 0.450, governing ws3 left 0.458
 # against the limit 0.943 (Nadal at the profiles' 60 deg flank, mu 0.30);
 # verdict SATISFIED (every criterion passes).
 # Run it:   railforce simulate samples/dpkr2-defect-new.yaml --out out/dpkr2-defect-new

@@ -4,11 +4,11 @@
 # is SYNTHETIC (docs/scripts/build_worn_profile.py: the new profile with its flange 6 mm thinner,
 # Sd 27 mm, and a 2 mm hollow tread): it stands in for the profilometer measurement of the
 # derailed car's wheels, which an investigation would name here instead.
-# Measured 2026-12-17 (railforce 0.6.0: the tables with the wheelset's roll and the ellipses
-# with cos(delta)/r), maxima over the whole run: directing force (simulated flange force) ws1
-# 52.46 kN (72.04 with new wheels), ws2 45.49 (31.90), ws3 71.76, ws4 31.21 kN; raw Y/Q ws1
-# 0.538 (0.689), ws2 0.467 (0.345); Y/Q over 2 m (EN 14363) ws1 left 0.339 (0.443), ws2 left
-# 0.345 (0.219), governing ws3 left 0.440 against the limit 0.943 (Nadal at the profiles' 60
+# Measured 2026-12-17 (railforce 0.7.0: the flange's spin, the wheelset rolling freely),
+# maxima over the whole run: directing force (simulated flange force) ws1
+# 51.29 kN (73.48 with new wheels), ws2 45.74 (35.62), ws3 73.33, ws4 34.70 kN; raw Y/Q ws1
+# 0.509 (0.695), ws2 0.447 (0.360); Y/Q over 2 m (EN 14363) ws1 left 0.322 (0.450), ws2 left
+# 0.342 (0.226), governing ws3 left 0.444 against the limit 0.943 (Nadal at the profiles' 60
 # deg flank, mu 0.30); verdict SATISFIED.
 # The thin flange touches at 14.6 mm instead of 8.2 mm, so the leading wheelset strikes later
 # and softer and the trailing wheelset of the bogie takes more of the guidance.

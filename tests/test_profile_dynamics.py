@@ -305,3 +305,21 @@ def test_the_flange_ellipse_takes_the_wheels_curvature_along_its_normal():
 def wheel_profile_z(profile, y):
     """The wheel profile's height at its lateral coordinate y (linear between its points)."""
     return np.interp(y, profile.y, profile.z)
+
+
+def test_a_free_rolling_wheelset_on_profiles_transmits_no_longitudinal_force():
+    """On straight, perfect track a centred car on profile contact rolls freely: no wheel
+    transmits a longitudinal creep force (the wheelset is neither braked nor driven, so it
+    turns at v over its rolling radius). The shipped GOST 10791 wheel on R65 1:20 rolls 0.26 mm
+    below the nominal r0 when centred; against r0 each wheel was braked by ~5 kN (7a0e07f),
+    which also took that share of the friction from the lateral creep forces."""
+    from test_curves import run
+
+    case = paper_case(speed="30 m/s", distance="40 m", track_irregularities=[])
+    case["contact"] = {"model": "profile", "creep_law": "kalker", "saturation": "polach",
+                       "profiles": {"wheel": "GOST-10791-new", "rail": "R65",
+                                    "inclination": "1:20"}}
+    model, t, X, h = run(resolve_case(case, base_dir=SAMPLES), out_step=0.05)
+    static = model.vehicle.static_wheel_load.min()
+    assert np.abs(h["creep_longitudinal"]).max() < 1e-6 * static
+    assert np.abs(X).max() < 1e-9  # and it stays centred

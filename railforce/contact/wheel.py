@@ -266,26 +266,33 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
         vfl_l, vfl_r = h_l / tan_g1, h_r / tan_g1  # vertical parts of the flange forces
         ft_l = ft_r = fxf_l = fxf_r = 0.0
         cosf_l = cosf_r = 0.0
+        dr_spin = 0.0  # the article's Eq. (8), (9): each wheel's radius against r0
     else:  # profile contact: the wheels' tables (railforce.contact.tables)
         (dr_l, sl_l, cx_l, cy_l, pen_l, tanf_l, sinf_l, drf_l, cxf_l,
          cyf_l) = table_row(tab, t_l, w_l, t_w0, t_dw)
         (dr_r, sl_r, cx_r, cy_r, pen_r, tanf_r, sinf_r, drf_r, cxf_r,
          cyf_r) = table_row(tab, t_r, w_r, t_w0, t_dw)
+        # the wheelset turns freely about its axle (neither braked nor driven): quasi-
+        # statically at v over its mean rolling radius, where the two treads' longitudinal
+        # creep forces balance; each wheel's creepage is its radius against that mean (the
+        # profiles' rolling radius at the centred position is not the nominal r0: 0.26 mm
+        # off on GOST 10791 / R65 1:20, which against r0 braked every wheel by ~6 kN)
+        dr_spin = 0.5 * (dr_l + dr_r)
         h_l, closed_l = flange_force(pen_l, wd_l, 0.0, k_rail, c_rail, ramp_length)
         h_r, closed_r = flange_force(pen_r, wd_r, 0.0, k_rail, c_rail, ramp_length)
         # the flange's creep forces: F_t along the contact plane's tangent (+y and up on the
         # left flange, +y and down on the right one), F_x longitudinal
-        ft_l, fxf_l = flange_creep(h_l, sinf_l, slip_y / speed, drf_l / r0 + yaw_l, cxf_l,
-                                   cyf_l, friction_flange, ftab, f_l, 1.0)
-        ft_r, fxf_r = flange_creep(h_r, sinf_r, slip_y / speed, drf_r / r0 - yaw_l, cxf_r,
-                                   cyf_r, friction_flange, ftab, f_r, -1.0)
+        ft_l, fxf_l = flange_creep(h_l, sinf_l, slip_y / speed, (drf_l - dr_spin) / r0 + yaw_l,
+                                   cxf_l, cyf_l, friction_flange, ftab, f_l, 1.0)
+        ft_r, fxf_r = flange_creep(h_r, sinf_r, slip_y / speed, (drf_r - dr_spin) / r0 - yaw_l,
+                                   cxf_r, cyf_r, friction_flange, ftab, f_r, -1.0)
         cosf_l = math.sqrt(max(1.0 - sinf_l * sinf_l, 0.0))
         cosf_r = math.sqrt(max(1.0 - sinf_r * sinf_r, 0.0))
         # vertical parts of the flange's normal and tangential forces
         vfl_l = h_l / tanf_l + ft_l * sinf_l
         vfl_r = h_r / tanf_r - ft_r * sinf_r
-    xi_l = dr_l / r0 + yaw_l
-    xi_r = dr_r / r0 - yaw_l
+    xi_l = (dr_l - dr_spin) / r0 + yaw_l
+    xi_r = (dr_r - dr_spin) / r0 - yaw_l
     tol = load_tol * (q0_l + q0_r)
     # the loads act on the rails, at l0 - w from the wheelset's centre: a wheelset shifted by
     # y against the rails puts the moment y sum(Q) of its axle load on the wheels, and a widened
