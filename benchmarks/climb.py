@@ -19,8 +19,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import sys
 import time
 from pathlib import Path
@@ -31,6 +29,7 @@ ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
+from benchmarks.run import best_of, machine  # noqa: E402
 from railforce.climb.experiment import (  # noqa: E402
     RunOptions,
     contact_setup,
@@ -43,15 +42,6 @@ from railforce.contact.profiles import shipped_profile  # noqa: E402
 AOA, MU = 0.010, 0.3
 
 
-def best_of(fn, repeat):
-    times, out = [], None
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        out = fn()
-        times.append(time.perf_counter() - t0)
-    return min(times), out
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", type=Path, help="write the measurements to this JSON file")
@@ -59,12 +49,11 @@ def main(argv=None):
     wheel, rail = shipped_profile("S1002"), shipped_profile("60E1")
     opt = RunOptions()
     run_climb(wheel, rail, AOA, MU, options=RunOptions(t_max=0.01))  # compile or load
-    wall, run = best_of(lambda: run_climb(wheel, rail, AOA, MU, options=opt), 3)
+    wall, _, run = best_of(lambda: run_climb(wheel, rail, AOA, MU, options=opt), 3)
     simulated = float(run.t[-1])
     steps = int(round(simulated / opt.dt))
     evals = 4 * steps + len(run.t)  # RK4's four stages, and one per stored row
-    out = {"machine": {"nproc": os.cpu_count(), "python": platform.python_version(),
-                       "numpy": np.__version__, "loadavg": os.getloadavg()},
+    out = {"machine": machine(),
            "a_compiled_loop": {"wall_s": wall, "simulated_s": simulated,
                                "rtf": simulated / wall, "steps": steps,
                                "us_per_rhs": 1e6 * wall / evals,
