@@ -366,6 +366,10 @@ _CACHE: dict[str, list] = {}
 #: Digest of this file's source: part of the disk cache's key, so that a change of how the
 #: tables are computed never reads an old table.
 _SOURCE_DIGEST = hashlib.sha256(Path(__file__).read_bytes()).hexdigest()
+#: ... and, for the flange's FASTSIM tables, of railforce/contact/fastsim.py's source too (read
+#: as a file, once: importing the module would import numba)
+_FLANGE_DIGEST = hashlib.sha256(Path(__file__).with_name("fastsim.py").read_bytes()
+                                + _SOURCE_DIGEST.encode()).hexdigest()[:16]
 
 
 def _entry_path(key: str) -> Path:
@@ -487,14 +491,10 @@ def _flange_tables(cases, index, tables, keys_of):
     """Per wheel of each case on profile contact whose ``contact.flange_creep`` is
     ``fastsim``, its flange's FASTSIM table for the case's flange friction (memory and disk
     cache by the wheel table's key, the friction and the FASTSIM module's source)."""
-    from railforce.contact import fastsim
-
     findex = np.full(index.shape, -1, np.int64)
     made: dict[tuple[int, float], int] = {}
     out: list[np.ndarray] = []
     frictions: list[float] = []
-    digest = hashlib.sha256(Path(fastsim.__file__).read_bytes()
-                            + _SOURCE_DIGEST.encode()).hexdigest()[:16]
     for n, case in enumerate(cases):
         if (getattr(case.contact, "model", "conicity") != "profile"
                 or getattr(case.contact, "flange_creep", "fastsim") != "fastsim"):
@@ -504,7 +504,8 @@ def _flange_tables(cases, index, tables, keys_of):
             for j in range(2):
                 t = int(index[n, i, j])
                 if (t, mu) not in made:
-                    key = hashlib.sha256(f"{keys_of[t]}|{mu!r}|{digest}".encode()).hexdigest()
+                    key = hashlib.sha256(
+                        f"{keys_of[t]}|{mu!r}|{_FLANGE_DIGEST}".encode()).hexdigest()
                     if key not in _FLANGE_CACHE:
                         path = _entry_path(f"flange-{key}")
                         try:
