@@ -936,12 +936,14 @@ def expand_cases(bases: list[tuple[BaseCase, str | None]], points: list[dict[str
     found: dict[tuple, list[int]] = {}
     cases: list[SweepCase] = []
     digests: dict[str, str | None] = {}
+    own: dict[int, set[str]] = {}  # id(base) -> the paths of the base case's own problems
     index = 0
     for base, case_file in bases:
         for pt, where in zip(points, point_lines, strict=True):
             for name, setting in scenarios:
                 data = copy.deepcopy(base.data)
                 origin: dict[str, tuple[str, int | None]] = {}
+                created: dict[str, tuple[str, int | None]] = {}
                 bad = False
                 for values, places in ((pt, where),
                                        (setting, scenario_lines.get(name or "", {}))):
@@ -956,6 +958,10 @@ def expand_cases(bases: list[tuple[BaseCase, str | None]], points: list[dict[str
                             continue
                         for p in paths:
                             origin[_display(p)] = place
+                            for k in range(1, len(p)):  # mappings the sweep made: its problems
+                                if not _has_path(base.data, p[:k]):
+                                    created.setdefault(_display(p[:k]), place)
+                                    break
                 label = _label(pt, name, case_file)
                 _zero_speed(data, zero_speed_duration)
                 if label and isinstance(data.get("title"), str):
@@ -966,8 +972,13 @@ def expand_cases(bases: list[tuple[BaseCase, str | None]], points: list[dict[str
                                             lines=base.lines)
                 except CaseError as exc:
                     for problem in exc.problems:
-                        found.setdefault(_key(_relocate(problem, base, origin, sweep_source)),
-                                         []).append(index)
+                        moved = _relocate(problem, base, origin, sweep_source, created)
+                        if moved is problem and problem.file == base.source and \
+                                problem.path not in _own_problem_paths(base, own):
+                            moved = _at_point(problem, pt, where, setting,
+                                              scenario_lines.get(name or "", {}), label,
+                                              sweep_source)
+                        found.setdefault(_key(moved), []).append(index)
                     bad = True
                 if not bad and resolved.contact.model == "profile":
                     for values, places in ((pt, where),
@@ -1056,14 +1067,62 @@ def _inputs(base: BaseCase, data: dict[str, Any], resolved: ResolvedCase,
     return tuple(out)
 
 
+def _own_problem_paths(base: BaseCase, cache: dict[int, set[str]]) -> set[str]:
+    """The field paths of the problems the base case has on its own (resolved once)."""
+    if id(base) not in cache:
+        try:
+            resolve_case(copy.deepcopy(base.data), base_dir=base.base_dir, source=base.source,
+                         lines=base.lines)
+            cache[id(base)] = set()
+        except CaseError as exc:
+            cache[id(base)] = {p.path for p in exc.problems if p.file == base.source}
+    return cache[id(base)]
+
+
+def _at_point(problem: Problem, point: dict, point_places: dict, setting: dict,
+              setting_places: dict, label: str, sweep_source: str) -> Problem:
+    """A problem of a generated case that its base case does not have (a distance of a sweep
+    point too short for the base's defect): the sweep point's, at its first value's line,
+    with the case's field in the message."""
+    key = next(iter(point), None) or next(iter(setting), None)
+    where, line = (point_places.get(key) or setting_places.get(key) or (key or "", None)) \
+        if key is not None else ("", None)
+    return Problem(sweep_source, line, where, (
+        f"{problem.path}: {problem.message} (the base case alone has no such problem: it comes "
+        f"from this case's sweep values, {label})"))
+
+
+def _has_path(data: Any, path: Path_) -> bool:
+    """Whether case data holds ``path`` (mapping keys and list indices)."""
+    node = data
+    for seg in path:
+        if isinstance(node, dict) and seg in node:
+            node = node[seg]
+        elif isinstance(node, list) and isinstance(seg, int) and 0 <= seg < len(node):
+            node = node[seg]
+        else:
+            return False
+    return True
+
+
 def _relocate(problem: Problem, base: BaseCase, origin: dict[str, tuple[str, int | None]],
-              sweep_source: str) -> Problem:
-    """A problem of a generated case: at the sweep value that caused it, or in the base."""
+              sweep_source: str,
+              created: dict[str, tuple[str, int | None]] | None = None) -> Problem:
+    """A problem of a generated case: at the sweep value that caused it, or in the base. A
+    problem inside a mapping that the base case does not have and the sweep made (``created``:
+    a sweep over ``contact.profiles.back_to_back`` on a base without ``contact.profiles``) is
+    the sweep value's too, with the case's field and what happened."""
     if problem.file != base.source:
         return problem  # in the vehicle file
     for target, (where, line) in origin.items():
         if problem.path == target or problem.path.startswith(target + "."):
             return Problem(sweep_source, line, where, problem.message)
+    for target, (where, line) in (created or {}).items():
+        if problem.path == target or problem.path.startswith(target + "."):
+            return Problem(sweep_source, line, where, (
+                f"{problem.path}: {problem.message} (the base case has no '{target}': this "
+                "sweep value makes it, with nothing else in it; write the section in the "
+                "base case)"))
     if base.inline_prefix:
         path = ".".join([*map(str, base.inline_prefix), *([problem.path] if problem.path
                                                           else [])])

@@ -371,6 +371,10 @@ _CACHE: dict[str, list] = {}
 #: Digest of this file's source: part of the disk cache's key, so that a change of how the
 #: tables are computed never reads an old table.
 _SOURCE_DIGEST = hashlib.sha256(Path(__file__).read_bytes()).hexdigest()
+#: ... and, for the flange's FASTSIM tables, of railforce/contact/fastsim.py's source too (read
+#: as a file, once: importing the module would import numba)
+_FLANGE_DIGEST = hashlib.sha256(Path(__file__).with_name("fastsim.py").read_bytes()
+                                + _SOURCE_DIGEST.encode()).hexdigest()[:16]
 
 
 def _entry_path(key: str) -> Path:
@@ -407,8 +411,10 @@ def _store_arrays(path: Path, **arrays) -> None:
         pass
 
 
-def tables_for_cases(cases) -> ProfileTables | None:
-    """The tables of a batch's cases, or None when no case uses profile contact."""
+def tables_for_cases(cases, flange: bool = True) -> ProfileTables | None:
+    """The tables of a batch's cases, or None when no case uses profile contact; with
+    ``flange`` also the flange contacts' FASTSIM tables (what the dynamics need; the geometry's
+    readers, :func:`flange_angle` and :func:`flange_reach`, do not)."""
     from railforce.contact.profile_geometry import wheel_on_rail
     from railforce.contact.profiles import resolve_profiles, wheel_dimensions
 
@@ -461,7 +467,8 @@ def tables_for_cases(cases) -> ProfileTables | None:
                     touch.append(_CACHE[key][j][2])
                 index[n, i, j] = keys[(key, j)]
                 half[n, i] += 0.5 * _CACHE[key][j][1]
-    flange, flange_index, flange_friction = _flange_tables(cases, index, tables, keys_of)
+    flange, flange_index, flange_friction = (_flange_tables(cases, index, tables, keys_of)
+                                             if flange else (None, None, None))
     return ProfileTables(np.ascontiguousarray(np.stack(tables)), -W_RANGE, W_STEP, index,
                          np.where(index[..., 0] >= 0, half, np.nan), np.array(touch),
                          flange=flange, flange_index=flange_index,
@@ -489,14 +496,10 @@ def _flange_tables(cases, index, tables, keys_of):
     """Per wheel of each case on profile contact whose ``contact.flange_creep`` is
     ``fastsim``, its flange's FASTSIM table for the case's flange friction (memory and disk
     cache by the wheel table's key, the friction and the FASTSIM module's source)."""
-    from railforce.contact import fastsim
-
     findex = np.full(index.shape, -1, np.int64)
     made: dict[tuple[int, float], int] = {}
     out: list[np.ndarray] = []
     frictions: list[float] = []
-    digest = hashlib.sha256(Path(fastsim.__file__).read_bytes()
-                            + _SOURCE_DIGEST.encode()).hexdigest()[:16]
     for n, case in enumerate(cases):
         if (getattr(case.contact, "model", "conicity") not in PROFILE_MODELS
                 or getattr(case.contact, "flange_creep", "fastsim") != "fastsim"):
@@ -506,7 +509,8 @@ def _flange_tables(cases, index, tables, keys_of):
             for j in range(2):
                 t = int(index[n, i, j])
                 if (t, mu) not in made:
-                    key = hashlib.sha256(f"{keys_of[t]}|{mu!r}|{digest}".encode()).hexdigest()
+                    key = hashlib.sha256(
+                        f"{keys_of[t]}|{mu!r}|{_FLANGE_DIGEST}".encode()).hexdigest()
                     if key not in _FLANGE_CACHE:
                         path = _entry_path(f"flange-{key}")
                         try:
@@ -540,7 +544,7 @@ def flange_angle(case) -> float:
     smallest is the cautious one)."""
     if getattr(case.contact, "model", "conicity") not in PROFILE_MODELS:
         return float(case.vehicle.wheel.flange_angle.value)
-    tables = tables_for_cases([case])
+    tables = tables_for_cases([case], flange=False)
     return float(tables.touch[tables.index[0], 1].min())
 
 
@@ -551,6 +555,6 @@ def flange_reach(case):
     conicity model (the case's ``track.flange_clearance`` and ``wheel.flange_height``)."""
     if getattr(case.contact, "model", "conicity") not in PROFILE_MODELS:
         return None
-    tables = tables_for_cases([case])
+    tables = tables_for_cases([case], flange=False)
     facts = tables.touch[tables.index[0]]  # (nws, 2, 3)
     return facts[..., 0], facts[..., 2]
