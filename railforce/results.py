@@ -74,6 +74,9 @@ CLIMB_FIELDS = {
              "state"),
     "contact_angle": ("rad", "the wheel's largest contact angle among its loaded contact "
                       "points (track plane, roll included)"),
+    "rail_shift": ("m", "lateral displacement of the rail head under the wheel toward its "
+                   "field side, from its static place (the rail head's mass on the track's "
+                   "rail_lateral_stiffness and damping)"),
 }
 
 
@@ -272,9 +275,12 @@ class Result(Histories):
         return cols
 
     # ------------------------------------------------------------------ files
-    def write(self, out_dir, *, force: bool = False, histories: bool = True) -> Path:
+    def write(self, out_dir, *, force: bool = False, histories: bool = True,
+              animation: bool = True) -> Path:
         """Write ``summary.json``, ``histories.csv``, ``case.resolved.json`` and
-        ``manifest.json`` (sha256 and size of each) into ``out_dir``.
+        ``manifest.json`` (sha256 and size of each) into ``out_dir``; on ``contact.model:
+        climb`` with ``animation`` also ``climb-{wheelset}-{side}.gif``, the wheel that climbed
+        highest on its rail (:func:`railforce.climb.section.write_result_animation`).
 
         The folder is written completely in a temporary sibling and then renamed into place, so
         that a kill leaves either no output folder or a complete one
@@ -297,6 +303,10 @@ class Result(Histories):
                     w.writerow(cols)
                     data = np.column_stack(list(cols.values()))
                     w.writerows(np.char.mod("%.9g", data).tolist())
+            if animation and getattr(self.case.contact, "model", "conicity") == "climb":
+                from railforce.climb.section import write_result_animation
+
+                write_result_animation(self, tmp)
 
         return outputs.write_folder_atomic(Path(out_dir), fill, force=force, kind="simulate")
 

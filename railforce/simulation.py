@@ -21,7 +21,7 @@ from railforce.results import Result
 from railforce.solver import BatchedModel, BatchParameters
 from railforce.track import SinusoidSet
 from railforce.track import types as track_types
-from railforce.vehicle import VehicleModel, assemble
+from railforce.vehicle import VehicleModel, assemble, with_rail_heads
 
 
 def _as_case(case):
@@ -38,8 +38,8 @@ def _as_case(case):
 
 
 def _vehicle_key(case) -> str:
-    return json.dumps([equations_vehicle(case).model_dump(mode="json"), _climb(case)],
-                      sort_keys=True)
+    return json.dumps([equations_vehicle(case).model_dump(mode="json"),
+                       _rail_heads(case) if _climb(case) else False], sort_keys=True)
 
 
 def _climb(case) -> bool:
@@ -47,8 +47,18 @@ def _climb(case) -> bool:
     return getattr(case.contact, "model", "conicity") == "climb"
 
 
+def _rail_heads(case) -> tuple[float, float, float]:
+    """Mass, stiffness and damping of each rail head of a climb case (docs/climb.md)."""
+    from railforce.climb.vehicle import rail_head
+
+    return rail_head(case.track)
+
+
 def _assemble(case) -> VehicleModel:
-    return assemble(equations_vehicle(case), free_wheelsets=_climb(case))
+    if not _climb(case):
+        return assemble(equations_vehicle(case))
+    return with_rail_heads(assemble(equations_vehicle(case), free_wheelsets=True),
+                           *_rail_heads(case))
 
 
 def _excitation(cases):

@@ -39,6 +39,7 @@ from railforce.case.units import (
     Damping,
     Frequency,
     Length,
+    Mass,
     Number,
     Pressure,
     QuantityError,
@@ -1172,6 +1173,15 @@ class Track(_Strict):
     rail_lateral_damping: Damping = qfield(
         "Lateral damping of one rail, for the elastic flange contact", "damping",
         unit="kN s/m", ge=0.0, le=1e8)
+    # written into the resolved case (and its hash) only when given, so that the hash of
+    # every case written before stays what it was
+    rail_lateral_mass: Mass | None = Field(None, ge=1.0, le=1000.0,
+                                           exclude_if=lambda v: v is None, description=(
+        "The rail head's lateral mass under one wheel, for contact.model: climb only (the "
+        "rail head is a mass on rail_lateral_stiffness and rail_lateral_damping; the other "
+        "models' rail is massless). A quantity string [kg, t], 1 kg .. 1 t. Default (when "
+        "absent): 60 kg, the mass of a rail on an elastic foundation that moves with a "
+        "point load, 1.5 m'/beta (docs/climb.md, 'In the vehicle model')."))
     irregularities: list[Irregularity] = Field(default_factory=list, max_length=100,
                                                description=(
         "Rail irregularities, each with a type tag (sinusoid, defect, psd, measured); they "

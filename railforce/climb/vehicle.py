@@ -54,13 +54,14 @@ from railforce.contact.wheel import (
     W_LIFT,
     W_OUTWARD,
     W_RADIUS_INCREMENT,
+    W_RAIL_SHIFT,
     W_TREAD_LOAD,
     W_WHEEL_LOAD,
     WHEEL_FIELDS,
 )
 
-__all__ = ["ClimbArrays", "climb_arrays", "static_position", "wheelset_climb", "N_META",
-           "N_PRM"]
+__all__ = ["ClimbArrays", "climb_arrays", "rail_head", "static_position", "wheelset_climb",
+           "N_META", "N_PRM", "RAIL_HEAD_MASS"]
 
 #: rows of ClimbArrays.meta (each per side): the silhouette's first lateral, the rail grid's
 #: first u, the tread datum's u, the nominal radius, the two grid steps, the flange tip's
@@ -95,34 +96,44 @@ class ClimbArrays:
     r_static: np.ndarray
     fz0: np.ndarray
     mx0: np.ndarray
+    #: (n, nws, 2): each wheel's lateral contact force F_y in the static state (the tread's
+    #: normal force and spin creep force; its rail head's static place carries it)
+    fy0: np.ndarray
 
 
 @jit
 def wheelset_climb(W, R, meta, sizes, hz, prm, y, z, phi, psi, yd, zd, phid, psid, om, eta,
-                   vel, gbuf, rec, z0, phi0, out, row, full, margin):
+                   vel, rsh, rshd, gbuf, rec, z0, phi0, out, row, full, margin, fy_side):
     """The contact forces of one wheelset on elastic profile contact: ``(F_y, F_z, M_x,
     M_z)`` on it (track axes, about its centre). ``y, z, phi, psi`` and rates: the wheelset's
     absolute position (its centre height ``z`` above the rails' origin level); ``om`` its
     spin; ``eta``, ``vel`` (4,) the rails' lateral (left, right) and vertical (left, right)
-    displacements and velocities under it; ``z0``, ``phi0`` its static state (for the lift).
+    displacements and velocities under it (the irregularities); ``rsh``, ``rshd`` (2,) each
+    rail head's lateral displacement toward its field side (left rail +y, right rail -y) from
+    its static place, and its rate; ``z0``, ``phi0`` its static state (for the lift).
     ``margin`` (2,) receives each wheel's flange tip height above its rail's crown [m]
-    (positive: derailed). With ``full`` the per-wheel outputs go to ``out[row]``.
-    The creepages take the wheelset's velocities in space (the rails are at rest, the
-    irregularity is their stationary shape); the rails' apparent velocities ``vel`` enter
-    the normal damping's rate of approach, and their slope ``vel / v`` the contact points'
-    lead (:func:`railforce.climb.model.wheel_forces`)."""
+    (positive: derailed), ``fy_side`` (2,) each wheel's lateral contact force F_y (on the
+    wheel, +y; its rail head carries -F_y). With ``full`` the per-wheel outputs go to
+    ``out[row]``.
+    The creepages take the wheelset's velocities in space relative to the rail head's
+    material (the irregularity is the rails' stationary shape; the rail head's deflection
+    moves its material at ``rshd``); the rails' apparent velocities ``vel`` enter the normal
+    damping's rate of approach, and their slope ``vel / v`` the contact points' lead
+    (:func:`railforce.climb.model.wheel_forces`)."""
     fy_t = 0.0
     fz_t = 0.0
     mx_t = 0.0
     mz_t = 0.0
     for side in range(2):
         sgn = 1.0 if side == 0 else -1.0
-        yr = y - eta[side]
+        yr = y - eta[side] - sgn * rsh[side]
         zr = z - eta[2 + side]
         fy, fz, mx, my, mz, en = wheel_forces(
             W, meta[_M_W0], meta[_M_HW, 0], sizes[0], R, meta[_M_U0], meta[_M_HU, 0],
             sizes[1], meta[_M_DATUM], meta[_M_R], hz, prm, side, psi, psi - vel[side] / prm[3],
-            yr, zr, phi, om, yd, zd, phid, psid, vel[side], vel[2 + side], gbuf, rec[side])
+            yr, zr, phi, om, yd - sgn * rshd[side], zd, phid, psid, vel[side], vel[2 + side],
+            gbuf, rec[side])
+        fy_side[side] = fy
         fy_t += fy
         fz_t += fz
         mx_t += mx
@@ -176,20 +187,41 @@ def wheelset_climb(W, R, meta, sizes, hz, prm, y, z, phi, psi, yd, zd, phid, psi
             o[W_RADIUS_INCREMENT, side] = rr_t - r0 if tread_n > 0.0 else 0.0
             o[W_LIFT, side] = lift
             o[W_CONTACT_ANGLE, side] = angle if angle > -math.inf else math.nan
+            o[W_RAIL_SHIFT, side] = rsh[side]
     return fy_t, fz_t, mx_t, mz_t
 
 
 def _buffers(p):
     return (np.empty(int(p.sizes[:, 1].max())), np.zeros((2, MAX_POINTS, N_REC)),
-            np.zeros((1, len(WHEEL_FIELDS), 2)), np.zeros(2))
+            np.zeros((1, len(WHEEL_FIELDS), 2)), np.zeros(2), np.zeros(2))
 
 
 def _eval(arr: ClimbArrays, k, prm, z, phi, om, full=False, y=0.0, psi=0.0):
-    gbuf, rec, out, margin = _buffers(arr)
+    gbuf, rec, out, margin, fy_side = _buffers(arr)
     f = wheelset_climb(arr.wheel[k], arr.rail[k], arr.meta[k], arr.sizes[k], arr.hertz[k],
                        prm, y, z, phi, psi, 0.0, 0.0, 0.0, 0.0, om, np.zeros(4),
-                       np.zeros(4), gbuf, rec, z, phi, out, 0, full, margin)
+                       np.zeros(4), np.zeros(2), np.zeros(2), gbuf, rec, z, phi, out, 0,
+                       full, margin, fy_side)
     return np.array(f), out[0], rec
+
+
+#: the rail head's lateral mass under one wheel when track.rail_lateral_mass is not given
+#: [kg]: a rail on an elastic foundation (Winkler) under a point load deflects as
+#: ``exp(-beta |x|) (cos beta x + sin beta |x|)``, ``beta = (k_r / (8 EI))^(1/3)`` for the
+#: point stiffness ``k_r``; its kinetic energy is that of a mass ``1.5 m' / beta`` at the load
+#: (m' the rail's mass per metre). For UIC 60 (60.2 kg/m, I_z 512 cm^4) at 30 MN/m that is
+#: 60 kg, for R65 (64.7 kg/m, I_z ~560 cm^4) 66 kg (M. Hetenyi, Beams on elastic foundation,
+#: 1946, for the deflection line; docs/climb.md section 7.2)
+RAIL_HEAD_MASS = 60.0
+
+
+def rail_head(track) -> tuple[float, float, float]:
+    """Mass [kg], stiffness [N/m] and damping [N s/m] of each rail head under a wheel on
+    ``contact.model: climb`` (the track's rail_lateral_stiffness and rail_lateral_damping,
+    its rail_lateral_mass or :data:`RAIL_HEAD_MASS`)."""
+    mass = getattr(track, "rail_lateral_mass", None)
+    return (RAIL_HEAD_MASS if mass is None else float(mass),
+            float(track.rail_lateral_stiffness), float(track.rail_lateral_damping))
 
 
 def static_position(arr: ClimbArrays, k: int, prm, fz0: float, mx0: float, z_start: float,
@@ -285,6 +317,7 @@ def climb_arrays(cases, vehicles) -> ClimbArrays | None:
     pair = np.zeros((n, nws), np.int64)
     z0, phi0, r_s = (np.zeros((n, nws)) for _ in range(3))
     fz0, mx0 = np.zeros((n, nws)), np.zeros((n, nws))
+    fy0 = np.zeros((n, nws, 2))
     for i, (case, veh) in enumerate(zip(cases, vehicles, strict=True)):
         st = _setup_of(case)
         params[i] = _params(st, 0.0)
@@ -313,7 +346,7 @@ def climb_arrays(cases, vehicles) -> ClimbArrays | None:
         hertz[j] = h
     arr = ClimbArrays(wheel, rail, np.array([r[2] for r in rows]),
                       np.array([r[3] for r in rows]), hertz, params, pair, z0, phi0, r_s,
-                      fz0, mx0)
+                      fz0, mx0, fy0)
     starts = {}
     for i in range(n):
         for a in range(nws):
@@ -326,4 +359,7 @@ def climb_arrays(cases, vehicles) -> ClimbArrays | None:
             start = starts[kk] - 1e-4 * (0.5 * fz0[i, a] / 1e5) ** (2.0 / 3.0)
             z0[i, a], phi0[i, a], r_s[i, a] = static_position(arr, kk, params[i], fz0[i, a],
                                                               mx0[i, a], start)
+            _, out, _ = _eval(arr, kk, params[i], z0[i, a], phi0[i, a],
+                              params[i][3] / r_s[i, a], full=True)
+            fy0[i, a] = out[W_LATERAL]
     return arr

@@ -42,16 +42,17 @@ DAMPING_RAMP = 1e-4
 
 #: Per-wheel outputs of :func:`wheelset_contact` (first axis of its ``out``), both wheels
 #: (second axis: 0 left, 1 right).
-#: The last two, the wheel's lift above its static position [m] and its largest loaded
-#: contact angle [rad], come from the climb contact (railforce.climb.vehicle); the other
+#: The last three, the wheel's lift above its static position [m], its largest loaded
+#: contact angle [rad] and its rail head's lateral displacement toward the field side from
+#: its static place [m], come from the climb contact (railforce.climb.vehicle); the other
 #: models leave them NaN.
 (W_CREEP_LATERAL, W_CREEP_LONGITUDINAL, W_CREEP_COEFFICIENT, W_FLANGE_HORIZONTAL,
  W_DIRECTING, W_FLANGE_CONTACT, W_WHEEL_LOAD, W_TREAD_LOAD, W_LATERAL, W_OUTWARD,
- W_RADIUS_INCREMENT, W_LIFT, W_CONTACT_ANGLE) = range(13)
+ W_RADIUS_INCREMENT, W_LIFT, W_CONTACT_ANGLE, W_RAIL_SHIFT) = range(14)
 WHEEL_FIELDS = ("creep_lateral", "creep_longitudinal", "creep_coefficient",
                 "flange_horizontal", "directing_force", "flange_contact", "wheel_load",
                 "tread_load", "lateral_force", "outward", "radius_increment", "lift",
-                "contact_angle")
+                "contact_angle", "rail_shift")
 
 
 @jit

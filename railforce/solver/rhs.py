@@ -36,6 +36,7 @@ from railforce.contact.wheel import (
     W_DIRECTING,
     W_LATERAL,
     W_LIFT,
+    W_RAIL_SHIFT,
     W_WHEEL_LOAD,
     WHEEL_FIELDS,
     wheelset_contact,
@@ -59,10 +60,11 @@ __all__ = ["PEAK_FIELDS", "WHEELSET_FIELDS", "Packed", "batch_eval", "histories"
 # flange FASTSIM table, -1 for none)
 # (then the climb contact, contact.model: climb: the wheelset's wheel-rail pair, -1 none; its
 # static centre height, roll and rolling radius; the indices of its z and phi in the free
-# vector; the static contact force and roll moment)
+# vector; the static contact force and roll moment; the indices of its left and right rail
+# heads' lateral coordinates in the free vector and each wheel's static lateral contact force)
 (_LAG, _MW, _JX, _R0, _L0, _NT, _NF, _SING1, _TANG1, _Q0L, _Q0R, _CX, _CY, _TL, _TR, _FL,
- _FR, _CSET, _Z0, _PHI0, _RS, _IZ, _IPH, _FZ0, _MX0) = range(25)
-_NWSP = 25
+ _FR, _CSET, _Z0, _PHI0, _RS, _IZ, _IPH, _FZ0, _MX0, _IRL, _IRR, _FY0L, _FY0R) = range(29)
+_NWSP = 29
 # per-case parameters (last axis of Packed.cp); then three for curved track, then the
 # flange's friction and the grid of the profile contact's tables
 (_V, _KEXP, _SAT, _MU, _CLRL, _CLRR, _KRAIL, _CRAIL, _CURVED, _LAGREF, _DSG0, _MUF, _TW0,
@@ -177,6 +179,13 @@ def pack(model, load_tolerance: float, load_passes: int) -> Packed:
             wsp[..., k] = a
         wsp[..., _IZ] = np.broadcast_to(np.asarray(veh0.ws_z, float), (n, nws))
         wsp[..., _IPH] = np.broadcast_to(np.asarray(veh0.ws_phi, float), (n, nws))
+        if len(veh0.ws_rail) != nws:
+            raise ValueError("the climb contact needs the rail heads "
+                             "(railforce.vehicle.with_rail_heads)")
+        wsp[..., _IRL] = np.broadcast_to(np.asarray(veh0.ws_rail[:, 0], float), (n, nws))
+        wsp[..., _IRR] = np.broadcast_to(np.asarray(veh0.ws_rail[:, 1], float), (n, nws))
+        wsp[..., _FY0L] = climb.fy0[..., 0]
+        wsp[..., _FY0R] = climb.fy0[..., 1]
     cp[:, _MUF] = p.creep.friction_flange
     if tables is not None:
         cp[:, _TW0] = tables.w0
@@ -256,8 +265,10 @@ def scratch(P):
             np.zeros(2 * P.nf + 4 * nws), np.zeros(P.nf), np.zeros((3, P.nb + 1, 5)),
             np.zeros((5, nws)), np.zeros(max(nws, P.nb + 1)),
             # the climb contact: the gap on a rail's grid, each wheel's contact regions, each
-            # wheel's flange tip height above its rail's crown (the derailed test)
-            np.empty(P.clr.shape[3]), np.zeros((2, MAX_POINTS, N_REC)), np.zeros((nws, 2)))
+            # wheel's flange tip height above its rail's crown (the derailed test), and the
+            # rail heads' displacements, rates and the wheels' lateral contact forces
+            np.empty(P.clr.shape[3]), np.zeros((2, MAX_POINTS, N_REC)), np.zeros((nws, 2)),
+            np.zeros((3, 2)))
 
 
 @jit_leaf
@@ -350,7 +361,7 @@ def case_eval(c, t, x, P, sc, full):
     """
     nf, nws = P.nf, P.nws
     eta, vel, acc, big, fpres, qdd, wout, wsout, tbig, fcurve, dsg, wsd, pos, cgap, crec, \
-        margin = sc
+        margin, crail = sc
     npres = P.ap_ptr.size - 1  # 2 nws, or 0 with free wheelsets (contact.model: climb)
     iv = c if P.af_val.shape[0] > 1 else 0
     v = P.cp[c, _V]
@@ -440,17 +451,27 @@ def case_eval(c, t, x, P, sc, full):
         cs = int(wp[_CSET])
         if cs >= 0:  # contact.model: climb: the wheelset free on elastic profile contact
             iz, iph = int(wp[_IZ]), int(wp[_IPH])
+            irl, irr = int(wp[_IRL]), int(wp[_IRR])
             # the wheelset's yaw rate in space: its own, and the curve's frame (v kappa)
             psid = x[nf + ipsi] + (v * wsd[0, i] if curved else 0.0)
+            crail[0, 0] = x[irl]
+            crail[0, 1] = x[irr]
+            crail[1, 0] = x[nf + irl]
+            crail[1, 1] = x[nf + irr]
             f_y, f_z, m_x, m_z = wheelset_climb(
                 P.clw[cs], P.clr[cs], P.clm[cs], P.cln[cs], P.clh[cs], cp[_CLP:], x[iy],
                 wp[_Z0] + x[iz], wp[_PHI0] + x[iph], x[ipsi], x[nf + iy], x[nf + iz],
-                x[nf + iph], psid, v / wp[_RS], eta[i], vel[i], cgap, crec, wp[_Z0],
-                wp[_PHI0], wout, i, full, margin[i])
+                x[nf + iph], psid, v / wp[_RS], eta[i], vel[i], crail[0], crail[1], cgap,
+                crec, wp[_Z0], wp[_PHI0], wout, i, full, margin[i], crail[2])
             qdd[iy] += f_y
             qdd[iz] += f_z - wp[_FZ0]  # the static loads balance gravity and the preloads
             qdd[iph] += m_x - wp[_MX0]
             qdd[ipsi] += m_z
+            # each rail head carries its wheel's lateral force, -F_y, toward its field side
+            # (+y on the left rail, -y on the right), less the static force its static place
+            # carries
+            qdd[irl] += -(crail[2, 0] - wp[_FY0L])
+            qdd[irr] += crail[2, 1] - wp[_FY0R]
             if full:
                 wsout[i, _SUMY] = f_y
             continue
@@ -474,6 +495,7 @@ def case_eval(c, t, x, P, sc, full):
             for j in range(2):  # the climb contact's outputs only
                 wout[i, W_LIFT, j] = math.nan
                 wout[i, W_CONTACT_ANGLE, j] = math.nan
+                wout[i, W_RAIL_SHIFT, j] = math.nan
     for r in range(nf):
         qdd[r] = qdd[r] * P.minv[iv, r]
     if full:

@@ -36,6 +36,7 @@ the vehicle file.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -145,6 +146,10 @@ class VehicleModel:
     #: position and roll in the free vector (empty otherwise)
     ws_z: np.ndarray = field(default_factory=lambda: np.zeros(0, int))
     ws_phi: np.ndarray = field(default_factory=lambda: np.zeros(0, int))
+    #: with rail heads (:func:`with_rail_heads`, contact.model: climb) the indices of each
+    #: wheelset's left and right rail head's lateral coordinate in the free vector, (nws, 2)
+    #: (empty otherwise)
+    ws_rail: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), int))
     #: the part of K_ff, K_fp, K_pf, K_pp that is the geometric stiffness of the static preloads
     #: (K minus it is the elastic stiffness of the elements, which a rigid motion of the whole
     #: vehicle does not deflect: the curved track's frame offsets act through that part)
@@ -355,4 +360,53 @@ def assemble(vehicle, *, free_wheelsets: bool = False) -> VehicleModel:
         Kgeo_fp=Kgeo[ix(free, pres)],
         Kgeo_pf=Kgeo[ix(pres, free)],
         Kgeo_pp=Kgeo[ix(pres, pres)],
+    )
+
+
+def with_rail_heads(model: VehicleModel, mass: float, stiffness: float,
+                    damping: float) -> VehicleModel:
+    """``model`` with a rail head under each wheel: per wheelset two more free coordinates,
+    ``{wheelset}_rail_left.y`` and ``{wheelset}_rail_right.y``, the lateral displacement of the
+    rail head under that wheel toward its field side [m] (left rail +y, right rail -y),
+    counted from the static state; a mass ``mass`` [kg] on a spring ``stiffness`` [N/m] and a
+    damper ``damping`` [N s/m] to the ground (the track's rail_lateral_stiffness and
+    rail_lateral_damping). The rail heads travel with their wheelsets (the contact's rail
+    section under the wheel); they carry no other element, so the vehicle's matrices are
+    bordered by a diagonal. For contact.model: climb (the free wheelsets' elastic contact:
+    railforce.climb.vehicle, docs/climb.md); with nothing prescribed."""
+    if model.prescribed_labels:
+        raise ValueError("rail heads need free wheelsets (assemble(free_wheelsets=True))")
+    if not (mass > 0.0 and stiffness > 0.0 and damping >= 0.0):
+        raise ValueError("a rail head needs a mass and a stiffness above 0")
+    nf, nws = model.n_free, model.n_wheelsets
+    n_new = 2 * nws
+    labels = [f"{ws}_rail_{side}.y" for ws in model.wheelsets for side in ("left", "right")]
+
+    def border(a, diag):
+        out = np.zeros((nf + n_new, nf + n_new))
+        out[:nf, :nf] = a
+        out[nf:, nf:] = np.diag(np.full(n_new, diag))
+        return out
+
+    def rows(a):  # free x prescribed (none): more rows
+        return np.zeros((nf + n_new, a.shape[1]))
+
+    def cols(a):  # prescribed (none) x free: more columns
+        return np.zeros((a.shape[0], nf + n_new))
+
+    def frame_rows(a):  # the frame force's rows on [q, q_p]: the rail heads add no term
+        return np.concatenate([a[:, :nf], np.zeros((nws, n_new)), a[:, nf:]], axis=1)
+
+    return dataclasses.replace(
+        model,
+        free_labels=list(model.free_labels) + labels,
+        M=np.concatenate([model.M, np.full(n_new, float(mass))]),
+        K_ff=border(model.K_ff, stiffness), C_ff=border(model.C_ff, damping),
+        K_fp=rows(model.K_fp), C_fp=rows(model.C_fp),
+        K_pf=cols(model.K_pf), C_pf=cols(model.C_pf),
+        Kgeo_ff=border(model.Kgeo_ff, 0.0), Kgeo_fp=rows(model.Kgeo_fp),
+        Kgeo_pf=cols(model.Kgeo_pf),
+        frame_force_k=frame_rows(model.frame_force_k),
+        frame_force_c=frame_rows(model.frame_force_c),
+        ws_rail=nf + np.arange(n_new).reshape(nws, 2),
     )
