@@ -15,6 +15,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from railforce.climb import section as _section
 from railforce.climb.model import (
     MAX_POINTS,
     REC,
@@ -399,19 +400,15 @@ def figure(rows: list[dict], path, title: str) -> None:
 
 
 #: Frames of a climb's animation, and its frame rate [1/s].
-ANIMATION_FRAMES = 48
-ANIMATION_FPS = 8
+ANIMATION_FRAMES = _section.ANIMATION_FRAMES
+ANIMATION_FPS = _section.ANIMATION_FPS
 
 
 def animation_rows(run: ClimbRun, frames: int = ANIMATION_FRAMES) -> np.ndarray:
     """The rows of a run an animation shows: evenly in time from shortly before the right
-    flange first carries load at 45 deg or more (the climb's start) to the run's end."""
-    ang = np.nan_to_num(run.angle[:, 1], nan=-np.inf)
-    start = np.flatnonzero(ang >= math.radians(45.0))
-    t0 = run.t[start[0]] if start.size else run.t[0]
-    t0 = max(run.t[0], t0 - 0.1 * (run.t[-1] - t0))
-    times = np.linspace(t0, run.t[-1], frames)
-    return np.unique(np.clip(np.searchsorted(run.t, times), 0, len(run.t) - 1))
+    flange first carries load at 45 deg or more (the climb's start) to the run's end
+    (:func:`railforce.climb.section.animation_rows`)."""
+    return _section.animation_rows(run.t, run.angle[:, 1], frames)
 
 
 def animate(run: ClimbRun, path, *, frames: int = ANIMATION_FRAMES, fps: int = ANIMATION_FPS,
@@ -420,47 +417,28 @@ def animate(run: ClimbRun, path, *, frames: int = ANIMATION_FRAMES, fps: int = A
     profiles where the run's state puts them (lateral shift, centre height and roll of the
     wheelset, the yaw of its angle of attack in the wheel's silhouette), the contact points
     carrying load, and the time, the lateral force, Y/Q, the contact angle and the lift
-    (matplotlib.animation with Pillow). Returns the number of frames written."""
+    (matplotlib.animation with Pillow; the drawing is :class:`railforce.climb.section.
+    WheelOnRail`, the vehicle's too). Returns the number of frames written."""
     from matplotlib.animation import FuncAnimation, PillowWriter
     from matplotlib.figure import Figure
 
     side = run.sides[1]
     rows = animation_rows(run, frames)
-    u = np.arange(side.u[0] - 0.035, side.u[-1] + 0.02, 5e-5)
-    u0 = side.rail_offset
     fig = Figure(figsize=(6.4, 4.4), dpi=90)
     ax = fig.subplots()
-    ax.plot((side.u - u0) * 1e3, side.zr * 1e3, color="black", linewidth=1.3,
-            label=f"rail {side.rail.name}")
-    (wheel_line,) = ax.plot([], [], color="C0", linewidth=1.3,
-                            label=f"wheel {side.wheel.name}")
-    (points,) = ax.plot([], [], "o", color="C3", markersize=4, label="contact points")
-    note = ax.text(0.02, 0.97, "", transform=ax.transAxes, ha="left", va="top", fontsize=8,
-                   bbox=dict(facecolor="white", alpha=0.85, edgecolor="0.8"))
-    ax.set_xlim(-50.0, 40.0)
-    ax.set_ylim(-35.0, 45.0)
-    ax.set_aspect("equal")
-    ax.set_xlabel("lateral from the right rail's origin, toward the field side [mm]")
-    ax.set_ylabel("height [mm]")
-    ax.set_title(title or f"flange climb, angle of attack {run.aoa * 1e3:g} mrad, "
-                          f"mu {run.mu:g}", fontsize=9)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7, loc="lower right")
+    title = title or f"flange climb, angle of attack {run.aoa * 1e3:g} mrad, mu {run.mu:g}"
+    view = _section.WheelOnRail(ax, side, title=title)
     act, uu = _I["active"], _I["u"]
 
     def draw(n):
         i = int(rows[n])
         y, z, phi = run.state[i, 0], run.state[i, 1], run.state[i, 2]
-        zw, _ = side.wheel_height(np.array([[y]]), np.array([[phi]]), u[None, :])
-        wheel_line.set_data((u - u0) * 1e3, (zw[0] + z) * 1e3)
         live = run.points[i, 1, :, act] > 0
-        pu = run.points[i, 1, live, uu]
-        points.set_data((pu - u0) * 1e3, np.interp(pu, side.u, side.zr) * 1e3)
         angle = math.degrees(run.angle[i, 1]) if np.isfinite(run.angle[i, 1]) else math.nan
-        note.set_text(f"t = {run.t[i]:.3f} s, lateral force {run.force[i] / 1e3:.1f} kN\n"
-                      f"Y/Q {run.yq[i]:.3f}, contact angle {angle:.1f} deg\n"
-                      f"lift {run.lift[i, 1] * 1e3:.2f} mm")
-        return wheel_line, points, note
+        note = (f"t = {run.t[i]:.3f} s, lateral force {run.force[i] / 1e3:.1f} kN\n"
+                f"Y/Q {run.yq[i]:.3f}, contact angle {angle:.1f} deg\n"
+                f"lift {run.lift[i, 1] * 1e3:.2f} mm")
+        return view.draw(y, z, phi, run.points[i, 1, live, uu], note)
 
     anim = FuncAnimation(fig, draw, frames=len(rows), blit=False)
     anim.save(str(path), writer=PillowWriter(fps=fps))
