@@ -26,7 +26,7 @@ import numpy as np
 
 from railforce.errors import CaseError, Problem, RailforceError
 from railforce.outputs import ManifestProblem, verify_manifest
-from railforce.results import CURVE_FIELDS, HISTORY_FIELDS, WHEELS
+from railforce.results import CLIMB_FIELDS, CURVE_FIELDS, HISTORY_FIELDS, WHEELS
 
 SUMMARY = "summary.json"
 HISTORIES = "histories.csv"
@@ -400,6 +400,9 @@ class StoredRun:
     #: the transitions of the resolved case's ``track.alignment``: (from, to) track positions
     #: [m], as specified (the stored curvature is not exactly zero on a tangent)
     transitions: list = field(default_factory=list)
+    #: the free coordinates as written ("ws1.y" -> (n,) [m, rad]; counted from the static
+    #: state), for the climb model's cross-sections (railforce.climb.section)
+    coordinates: dict = field(default_factory=dict)
 
 
 def alignment_stretches(alignment) -> list[tuple[str, float, float]]:
@@ -475,6 +478,12 @@ def load_stored(folder: str | Path, run: RunFolder | None = None) -> StoredRun:
     first = names.index(f"{wheelsets[0]}.frame_force_N") if \
         f"{wheelsets[0]}.frame_force_N" in names else 2
     coords = [n.rsplit("_", 1)[0] for n in names[2:first]]
+    # contact.model: climb: the per-wheel climb histories, those the run wrote
+    for hname, (unit, _) in CLIMB_FIELDS.items():
+        if f"{wheelsets[0]}.L.{hname}_{unit}" in cols:
+            histories[hname] = np.stack(
+                [np.column_stack([_column(cols, f"{ws}.{side}.{hname}_{unit}", path)
+                                  for side in WHEELS]) for ws in wheelsets], axis=1)
     curves = summary.get("curves") or []
     curve_columns: dict[str, np.ndarray] = {}
     if curves:  # a curved case must have stored its track geometry: refused otherwise
@@ -491,4 +500,5 @@ def load_stored(folder: str | Path, run: RunFolder | None = None) -> StoredRun:
         unbalanced_acceleration=curve_columns.get("unbalanced_acceleration"),
         curves=list(curves), cant_base=float(run.case.track.cant_base) if curves else None,
         transitions=[(a, b) for kind, a, b in alignment_stretches(run.case.track.alignment)
-                     if kind == "transition"] if curves else [])
+                     if kind == "transition"] if curves else [],
+        coordinates={c: cols[n] for c, n in zip(coords, names[2:first], strict=True)})

@@ -1947,6 +1947,64 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
     "ki_fig_wheel": {"en": "wheel {name}", "uk": "колесо {name}"},
     "ki_fig_tread": {"en": "tread contact", "uk": "контакт поверхні катання"},
     "ki_fig_flange": {"en": "flange point", "uk": "точка гребеня"},
+    # -- the climbing wheel's cross-sections (contact.model: climb; docs/report.md) --------
+    "cs_title": {"en": "The climbing wheel on its rail at the key instants",
+                 "uk": "Колесо, що вкочується, на рейці в ключові моменти"},
+    "cs_text": {
+        "en": "The wheel that {why}: {ws} {side}. Both wheels of {ws} are drawn on their "
+              "rails at the key instants of that wheel's climb, from the stored histories and "
+              "the case's profiles: each wheel where its wheelset's lateral position, height "
+              "and roll put it relative to its rail ({taken} taken off, as the climb "
+              "contact sees it). The lift, the contact angle (the largest "
+              "of the wheel's loaded contact points), Y, Q and Y/Q are the stored histories; "
+              "the contact points are the loaded contact regions of the climb contact at the "
+              "drawn state (their load centres without the normal damping: the histories "
+              "hold no velocities). The wheelsets' coordinates are counted from their static "
+              "state, which the run does not store: it is found again from the case, as the "
+              "simulation finds it. The animation of this wheel through its climb is "
+              "climb-{ws}-{side_en}.gif beside the result files.",
+        "uk": "Колесо, яке {why}: {ws} {side}. Обидва колеса {ws} показано на рейках у "
+              "ключові моменти вкочування цього колеса за збереженими історіями та профілями "
+              "випадку: кожне колесо там, де його ставлять поперечне положення, висота та "
+              "нахил колісної пари відносно своєї рейки ({taken} вилучено, як їх бачить "
+              "контактна модель вкочування). Підйом, кут контакту (найбільший "
+              "серед навантажених точок контакту колеса), Y, Q та Y/Q є збереженими "
+              "історіями; точки контакту — навантажені області контакту моделі вкочування "
+              "в показаному стані (їхні центри навантаження без нормального демпфування: "
+              "історії не містять швидкостей). Координати колісних пар відлічуються від "
+              "їхнього статичного стану, який розрахунок не зберігає: його знайдено знову "
+              "з випадку так само, як його знаходить розрахунок. Анімація вкочування цього "
+              "колеса — файл climb-{ws}-{side_en}.gif поруч із файлами результатів."},
+    "cs_why_derailed": {"en": "derailed (its flange tip passed its rail's crown)",
+                        "uk": "зійшло з рейки (вершина його гребеня перейшла верх головки "
+                              "рейки)"},
+    "cs_why_lift": {"en": "climbed highest (the largest lift of any wheel, {lift})",
+                    "uk": "піднялося найвище (найбільший підйом серед усіх коліс, {lift})"},
+    "cs_shift": {"en": "the rail's irregularity and its rail head's lateral deflection",
+                 "uk": "нерівність рейки та поперечне відтиснення головки рейки"},
+    "cs_no_shift": {"en": "the rail's irregularity", "uk": "нерівність рейки"},
+    "cs_caption": {"en": "Wheelset {ws} on its rails at {what}: t = {time}, x = {x}",
+                   "uk": "Колісна пара {ws} на рейках: {what}, t = {time}, x = {x}"},
+    "cs_at_flange": {"en": "the flange's first contact at 45° or more",
+                     "uk": "перший контакт гребеня під кутом 45° або більше"},
+    "cs_at_angle": {"en": "the largest contact angle", "uk": "найбільший кут контакту"},
+    "cs_at_lift": {"en": "the largest lift", "uk": "найбільший підйом"},
+    "cs_at_derailed": {"en": "the last output before the derailment",
+                       "uk": "останній вихідний момент перед сходом"},
+    "cs_at_end": {"en": "the end of the run", "uk": "кінець розрахунку"},
+    "cs_note_lift": {"en": "lift {lift}, contact angle {angle}",
+                     "uk": "підйом {lift}, кут контакту {angle}"},
+    "cs_note_shift": {"en": "rail head shifted {shift}",
+                      "uk": "головку рейки відтиснуто на {shift}"},
+    "cs_fig_title": {"en": "{side} wheel on its rail", "uk": "{side} колесо на своїй рейці"},
+    "cs_fig_x": {"en": "lateral from its rail's origin, toward the field side [mm]",
+                 "uk": "від початку координат своєї рейки, назовні колії [мм]"},
+    "cs_fig_height": {"en": "height [mm]", "uk": "висота [мм]"},
+    "cs_fig_rail": {"en": "rail {name}", "uk": "рейка {name}"},
+    "cs_fig_rail_static": {"en": "rail head at its static place",
+                           "uk": "головка рейки в статичному положенні"},
+    "cs_fig_wheel": {"en": "wheel {name}", "uk": "колесо {name}"},
+    "cs_fig_points": {"en": "contact points", "uk": "точки контакту"},
     "pr_measured": {
         "en": "Measured profiles (profilometer files): {names}.",
         "uk": "Виміряні профілі (файли профілометра): {names}."},

@@ -1347,6 +1347,88 @@ def key_instant_section(case, summary: dict, result, lang: Lang) -> dict | None:
                                     x=lang.qty(float(result.x[k]), "m", 2))}}
 
 
+def climb_section(case, summary: dict, result, lang: Lang) -> dict | None:
+    """The cross-sections of a case on ``contact.model: climb`` (None on the other models, or
+    when the histories lack what they need): the wheelset of the wheel that climbed highest
+    (the derailed one, else the largest lift; railforce.climb.section.climbing_wheel), both
+    its wheels drawn on their rails at the key instants of that wheel's climb (its flange
+    first at 45 deg or more, its largest contact angle and lift, the derailment or the
+    end), placed by the stored coordinates relative to the rails, with the stored lift,
+    contact angle, Y, Q and Y/Q written on each (railforce.climb.section.WheelOnRail, the
+    drawing of the animation beside the result files)."""
+    if getattr(case.contact, "model", "conicity") != "climb":
+        return None
+    h = result.histories
+    names = list(result.wheelsets)
+    need = [f"{ws}.{c}" for ws in names for c in ("y", "z", "phi")]
+    if not all(k in h for k in ("lift", "contact_angle", "lateral_force", "wheel_load",
+                                "y_q")) or not all(k in result.coordinates for k in need) \
+            or not result.t.size:
+        return None
+    from railforce.climb.section import (
+        SIDES,
+        WheelOnRail,
+        climbing_wheel,
+        contact_points,
+        key_instants,
+        run_states,
+        view_limits,
+    )
+
+    t, L = lang.t, lang
+    events = summary.get("events") or []
+    i, j = climbing_wheel(h["lift"], events, names)
+    derailed = any(e.get("kind") == "derailed" and e.get("wheelset") == names[i]
+                   and e.get("wheel") == SIDES[j] for e in events)
+    states = run_states(case, result.coordinate_names, result.coordinates, h)
+    ws, side_name = names[i], t(SIDES[j])
+    x_ws = result.positions[:, i]
+    instants = key_instants(h["contact_angle"][:, i, j], h["lift"][:, i, j], derailed)
+    has_shift = "rail_shift" in h
+    shifted = has_shift and bool(np.any(states.shift[:, i, :] != 0.0))
+    text = {key: t(f"cs_fig_{key}") for key in ("rail", "wheel", "points", "rail_static",
+                                                 "height", "x")}
+    rows = [k for _, k in instants]
+    limits = [view_limits(states.sides[i][s], states.y[rows, i, s], states.shift[rows, i, s],
+                          h["lift"][rows, i, s]) for s in (0, 1)]
+    xlim = (min(a[0][0] for a in limits), max(a[0][1] for a in limits))
+    ylim = (-35.0, max(a[1][1] for a in limits))
+    out = []
+    for n, (what, k) in enumerate(instants):
+        with figures.matplotlib.rc_context(figures.RC):
+            fig = figures.Figure(figsize=(figures.WIDTH_IN, 3.0), dpi=100)
+            fig.subplots_adjust(left=0.08, right=0.98, top=0.90, bottom=0.15, wspace=0.25)
+            axes = fig.subplots(1, 2)
+            for s, ax in enumerate(axes):
+                view = WheelOnRail(
+                    ax, states.sides[i][s], text=text,
+                    title=t("cs_fig_title", side=t(SIDES[s])), shifted=shifted,
+                    xlim=xlim, ylim=ylim, note_size=6.5, legend_size=6, title_size=8,
+                    marker_size=4, legend_loc="upper right")
+                lines = [t("cs_note_lift", lift=L.qty(h["lift"][k, i, s] * 1e3, "mm", 2),
+                           angle=L.qty(math.degrees(h["contact_angle"][k, i, s]), "deg", 1)),
+                         # the symbols are the same in both languages
+                         f"Y {L.qty(h['lateral_force'][k, i, s] * 1e-3, 'kN', 1)}, "
+                         f"Q {L.qty(h['wheel_load'][k, i, s] * 1e-3, 'kN', 1)}, "
+                         f"Y/Q {L.num(h['y_q'][k, i, s], 3)}"]
+                if has_shift:
+                    lines.append(t("cs_note_shift",
+                                   shift=L.qty(states.shift[k, i, s] * 1e3, "mm", 2)))
+                view.draw(float(states.y[k, i, s]), float(states.z[k, i, s]),
+                          float(states.phi[k, i, s]), contact_points(states, k, i, s),
+                          "\n".join(lines), shift=float(states.shift[k, i, s]))
+            uri = figures.to_data_uri(fig, lang)
+        out.append({"id": f"fig-climb-section-{n + 1}", "uri": uri,
+                    "caption": t("cs_caption", ws=ws, what=t(f"cs_at_{what}"),
+                                 time=L.qty(float(result.t[k]), "s", 3),
+                                 x=L.qty(float(x_ws[k]), "m", 2))})
+    why = t("cs_why_derailed") if derailed else t(
+        "cs_why_lift", lift=L.qty(float(np.nanmax(h["lift"][:, i, j])) * 1e3, "mm", 2))
+    return {"text": t("cs_text", ws=ws, side=side_name, side_en=SIDES[j], why=why,
+                      taken=t("cs_shift") if has_shift else t("cs_no_shift")),
+            "figures": out}
+
+
 def _wheelset_label(ws: dict, lang: Lang) -> str:
     """``ws1 (leading, frame1)``: the wheelset, its place in the bogie and its bogie frame."""
     extras = []
@@ -1584,6 +1666,7 @@ def build_context(folder: str | Path, lang: Lang, *, command: str, report_date,
                   t0=L.qty(ev.get("from_t_s"), "s", 3), t1=L.qty(ev.get("to_t_s"), "s", 3)),
         "maxima": maxima, "wheels": wheels,
         "key_instant": key_instant_section(case, summary, result, L),
+        "climb_sections": climb_section(case, summary, result, L),
         "curves": curve_sections(result, L),
         "curve_shading": t("r_curve_shading", ws=result.wheelsets[0]) if result.curves
         else None,
