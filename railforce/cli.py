@@ -445,7 +445,7 @@ def _simulate_claimed(resolved, case: Path, *, out: Path | None, force: bool,
             _write_report(out, report, _lang_code(lang), command, case_file=str(case))
         else:  # the report reads a result folder: one with the histories, for the report only
             with tempfile.TemporaryDirectory(prefix="railforce-report-") as tmp:
-                folder = result.write(Path(tmp) / "result", histories=True)
+                folder = result.write(Path(tmp) / "result", histories=True, animation=False)
                 try:
                     _write_report(folder, report, _lang_code(lang), command,
                                   case_file=str(case))

@@ -1961,8 +1961,7 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
               "drawn state (their load centres without the normal damping: the histories "
               "hold no velocities). The wheelsets' coordinates are counted from their static "
               "state, which the run does not store: it is found again from the case, as the "
-              "simulation finds it. The animation of this wheel through its climb is "
-              "climb-{ws}-{side_en}.gif beside the result files.",
+              "simulation finds it.",
         "uk": "Колесо, яке {why}: {ws} {side}. Обидва колеса {ws} показано на рейках у "
               "ключові моменти вкочування цього колеса за збереженими історіями та профілями "
               "випадку: кожне колесо там, де його ставлять поперечне положення, висота та "
@@ -1973,8 +1972,10 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
               "в показаному стані (їхні центри навантаження без нормального демпфування: "
               "історії не містять швидкостей). Координати колісних пар відлічуються від "
               "їхнього статичного стану, який розрахунок не зберігає: його знайдено знову "
-              "з випадку так само, як його знаходить розрахунок. Анімація вкочування цього "
-              "колеса — файл climb-{ws}-{side_en}.gif поруч із файлами результатів."},
+              "з випадку так само, як його знаходить розрахунок."},
+    "cs_gif": {"en": "The animation of this wheel through its climb is {name} in the result "
+                     "folder.",
+               "uk": "Анімація вкочування цього колеса — файл {name} у теці результатів."},
     "cs_why_derailed": {"en": "derailed (its flange tip passed its rail's crown)",
                         "uk": "зійшло з рейки (вершина його гребеня перейшла верх головки "
                               "рейки)"},

@@ -1347,7 +1347,8 @@ def key_instant_section(case, summary: dict, result, lang: Lang) -> dict | None:
                                     x=lang.qty(float(result.x[k]), "m", 2))}}
 
 
-def climb_section(case, summary: dict, result, lang: Lang) -> dict | None:
+def climb_section(case, summary: dict, result, lang: Lang,
+                  folder: Path | None = None) -> dict | None:
     """The cross-sections of a case on ``contact.model: climb`` (None on the other models, or
     when the histories lack what they need): the wheelset of the wheel that climbed highest
     (the derailed one, else the largest lift; railforce.climb.section.climbing_wheel), both
@@ -1355,7 +1356,7 @@ def climb_section(case, summary: dict, result, lang: Lang) -> dict | None:
     first at 45 deg or more, its largest contact angle and lift, the derailment or the
     end), placed by the stored coordinates relative to the rails, with the stored lift,
     contact angle, Y, Q and Y/Q written on each (railforce.climb.section.WheelOnRail, the
-    drawing of the animation beside the result files)."""
+    drawing of the animation beside the result files; named when ``folder`` holds it)."""
     if getattr(case.contact, "model", "conicity") != "climb":
         return None
     h = result.histories
@@ -1368,6 +1369,7 @@ def climb_section(case, summary: dict, result, lang: Lang) -> dict | None:
     from railforce.climb.section import (
         SIDES,
         WheelOnRail,
+        animation_name,
         climbing_wheel,
         contact_points,
         key_instants,
@@ -1424,8 +1426,12 @@ def climb_section(case, summary: dict, result, lang: Lang) -> dict | None:
                                  x=L.qty(float(x_ws[k]), "m", 2))})
     why = t("cs_why_derailed") if derailed else t(
         "cs_why_lift", lift=L.qty(float(np.nanmax(h["lift"][:, i, j])) * 1e3, "mm", 2))
-    return {"text": t("cs_text", ws=ws, side=side_name, side_en=SIDES[j], why=why,
-                      taken=t("cs_shift") if has_shift else t("cs_no_shift")),
+    text = t("cs_text", ws=ws, side=side_name, why=why,
+             taken=t("cs_shift") if has_shift else t("cs_no_shift"))
+    gif = animation_name(names, (i, j))
+    if folder is not None and (Path(folder) / gif).is_file():
+        text += " " + t("cs_gif", name=gif)
+    return {"text": text,
             "figures": out}
 
 
@@ -1666,7 +1672,7 @@ def build_context(folder: str | Path, lang: Lang, *, command: str, report_date,
                   t0=L.qty(ev.get("from_t_s"), "s", 3), t1=L.qty(ev.get("to_t_s"), "s", 3)),
         "maxima": maxima, "wheels": wheels,
         "key_instant": key_instant_section(case, summary, result, L),
-        "climb_sections": climb_section(case, summary, result, L),
+        "climb_sections": climb_section(case, summary, result, L, run.path),
         "curves": curve_sections(result, L),
         "curve_shading": t("r_curve_shading", ws=result.wheelsets[0]) if result.curves
         else None,
