@@ -169,8 +169,11 @@ def test_the_animation_of_a_run(case, tmp_path):
                           coordinate_names=names,
                           coordinates=np.column_stack([coords[k] for k in names]),
                           events=[], wheelset_lag=np.array([0.0, 2.4, 17.2, 19.6]))
-    assert write_result_animation(res, tmp_path) == "climb-ws2-right.gif"
-    rows = animation_rows(res.t, res.histories["contact_angle"][:, 1, 1])
+    assert write_result_animation(res, tmp_path, frames=3) == "climb-ws2-right.gif"
+    rows = animation_rows(res.t, res.histories["contact_angle"][:, 1, 1], 3)
+    # 3 times from 0.1 of the rest before 45 deg is reached (row 2, 0.02 s): 0.017, 0.0335,
+    # 0.05 s, each the first row at or after it
+    assert list(rows) == [2, 4, 5]
     with Image.open(tmp_path / "climb-ws2-right.gif") as im:
         assert im.n_frames == len(rows)
     broken = SimpleNamespace(**{**vars(res), "coordinate_names": names[3:],
@@ -178,7 +181,7 @@ def test_the_animation_of_a_run(case, tmp_path):
     other = tmp_path / "other"
     other.mkdir()
     with pytest.warns(UserWarning, match="climb animation was not written"):
-        assert write_result_animation(broken, other) is None
+        assert write_result_animation(broken, other, frames=3) is None
     assert not list(other.iterdir())
 
 
@@ -189,7 +192,7 @@ def _stored(case, n=6):
                            coordinates=coords, positions=np.zeros((n, 4)))
 
 
-@pytest.mark.parametrize("lang", ["en", "uk"])
+@pytest.mark.parametrize("lang", ["en", pytest.param("uk", marks=pytest.mark.slow)])
 def test_the_report_draws_the_climbing_wheels_wheelset_at_its_key_instants(case, lang):
     from railforce.climb.section import key_instants
     from railforce.report.i18n import Lang

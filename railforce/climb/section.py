@@ -361,7 +361,7 @@ def run_states(case, coordinate_names, coordinates, histories: dict,
                           histories.get("rail_shift"), static=static)
 
 
-def write_result_animation(result, folder) -> str | None:
+def write_result_animation(result, folder, *, frames: int = ANIMATION_FRAMES) -> str | None:
     """Write the animation of a run on ``contact.model: climb`` into ``folder`` (a
     :class:`railforce.results.Result`'s folder while it is written): the wheel that climbed
     highest (:func:`climbing_wheel`) on its rail, ``climb-{wheelset}-{side}.gif``. Returns the
@@ -382,7 +382,7 @@ def write_result_animation(result, folder) -> str | None:
         lag = np.asarray(result.wheelset_lag, float)
         x = np.asarray(result.x, float) - (lag[wheel[0]] if lag.size else 0.0)
         write_vehicle_animation(Path(folder) / name, result.case, result.t, x, states, h,
-                                wheel, derailed=derailed)
+                                wheel, derailed=derailed, frames=frames)
     except Exception as error:  # noqa: BLE001 (the result files matter more than a figure)
         for leftover in Path(folder).glob("climb-*.gif"):
             leftover.unlink()
