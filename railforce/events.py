@@ -15,7 +15,8 @@ Events (each with track position, time, wheelset, wheel and a sentence):
 - ``flange_overrun``: the wheel has moved outward past its clearance by more than the flange
   height: in reality it would be over the rail head;
 - ``derailed`` (``contact.model: climb`` only, docs/climb.md): the simulation followed the
-  wheel up its flange and stopped when the flange tip passed the rail's crown.
+  wheel up its flange and stopped when the flange tip passed the rail's crown (``mode``
+  flange climb), or when the wheel fell off its rail (wheel drop).
 """
 
 from __future__ import annotations
@@ -87,9 +88,12 @@ def detect_events(result, nadal_limit: float, climb_length: float = 2.0) -> list
     derailed = (getattr(result, "solver", None) or {}).get("derailed")
     if derailed:  # contact.model: climb: the simulation stopped there (docs/climb.md)
         d = derailed
+        how = ("wheel drop: the wheel fell off its rail" if d.get("mode") == "wheel drop"
+               else "flange climb: the flange tip passed the rail's crown")
         events.append({"kind": "derailed", "x_m": float(d["x_m"]), "t_s": float(d["t_s"]),
                        "wheelset": d["wheelset"], "wheel": d["wheel"],
-                       "message": f"derailed: the flange tip passed the rail's crown at x = "
+                       "mode": d.get("mode", "flange climb"),
+                       "message": f"derailed ({how}) at x = "
                                   f"{d['x_m']:.2f} m (t = {d['t_s']:.3f} s), wheelset "
                                   f"{d['wheelset']}, {d['wheel']} wheel; the simulation "
                                   "stopped there"})

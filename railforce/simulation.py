@@ -434,9 +434,12 @@ def _integrate_group(cases, vehicles, progress) -> list[Result]:
             n_i = min(n_i, d["outputs"])
             hist = {k: a[:n_i] for k, a in hist.items()}
             ws = v.wheelsets[d["wheelset"]]
+            # how: the wheel rose (its flange tip over the crown) or fell (off its rail)
+            lift = hist["lift"][n_i - 1, d["wheelset"], d["side"]] if n_i else 0.0
             solver["derailed"] = {
                 "t_s": d["t_s"], "x_m": float(c.speed * d["t_s"] - v.ws_lag[d["wheelset"]]),
-                "wheelset": ws, "wheel": ("left", "right")[d["side"]]}
+                "wheelset": ws, "wheel": ("left", "right")[d["side"]],
+                "mode": "wheel drop" if lift < 0.0 else "flange climb"}
         out.append(Result.from_histories(c, v, t_out[:n_i], res.X[:n_i, i], hist, solver,
                                          x0))
     return out

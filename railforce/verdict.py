@@ -262,6 +262,8 @@ EVENT_DECIDES = {
     "wheel_lift": "the wheel lifted off its rail (Q <= 0)",
     "flange_overrun": "the wheel ran over its rail (past the flange height)",
     "wheel_climb": "the wheel climbed its flange (Y/Q above Nadal's limit over 2 m)",
+    # contact.model: climb: the simulation followed the wheel off its rail (docs/climb.md)
+    "derailed": "the wheel derailed in the simulation",
 }
 
 
@@ -361,13 +363,15 @@ def evaluate(result) -> Verdict:
         for j, side in enumerate(SIDES):
             place = Place(name, i, side, j, win, pos, h, q0, axle_load)
             mine = [e for e in events if e["wheelset"] == name and e["wheel"] == side]
-            gone = next((e for e in mine if e["kind"] in ("wheel_lift", "flange_overrun")),
-                        None)
+            gone = next((e for e in mine
+                         if e["kind"] in ("wheel_lift", "flange_overrun", "derailed")), None)
             climb = next((e for e in mine if e["kind"] == "wheel_climb"), None)
             for c in registry.criteria("wheel"):
                 r = one(c, place)
                 if gone is not None and c.when_lost is not None:
                     why = f"{EVENT_DECIDES[gone['kind']]} at x = {gone['x_m']:.2f} m"
+                    if gone["kind"] == "derailed":
+                        why += f" ({gone.get('mode', 'flange climb')})"
                     r = _decided(r, c.when_lost, why, gone)
                 elif gone is None and climb is not None and c.when_climbing:
                     why = (f"{EVENT_DECIDES['wheel_climb']} from x = {climb['x_m']:.2f} m "

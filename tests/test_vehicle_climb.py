@@ -62,6 +62,48 @@ def test_free_wheelsets_partition_the_same_matrices():
     np.testing.assert_array_equal(b.static_wheel_load, a.static_wheel_load)
 
 
+def test_rail_heads_border_the_matrices():
+    """with_rail_heads adds two coordinates per wheelset, the rail heads under its wheels,
+    each a mass on the track's lateral stiffness and damping to the ground and coupled to
+    nothing else: the vehicle's matrices are bordered by a diagonal, every other entry kept."""
+    from railforce.vehicle import with_rail_heads
+
+    b = assemble(equations_vehicle(_case(irregularities=[])), free_wheelsets=True)
+    r = with_rail_heads(b, 60.0, 30e6, 30e3)
+    nf = b.n_free
+    assert r.free_labels[:nf] == b.free_labels
+    assert r.free_labels[nf:] == [f"ws{i}_rail_{s}.y" for i in range(1, 5)
+                                  for s in ("left", "right")]
+    np.testing.assert_array_equal(r.ws_rail, nf + np.arange(8).reshape(4, 2))
+    for name, diag in (("K_ff", 30e6), ("C_ff", 30e3), ("Kgeo_ff", 0.0)):
+        big = getattr(r, name)
+        np.testing.assert_array_equal(big[:nf, :nf], getattr(b, name))
+        np.testing.assert_array_equal(big[nf:, :nf], 0.0)
+        np.testing.assert_array_equal(big[:nf, nf:], 0.0)
+        np.testing.assert_array_equal(big[nf:, nf:], np.diag(np.full(8, diag)))
+    np.testing.assert_array_equal(r.M, np.concatenate([b.M, np.full(8, 60.0)]))
+    np.testing.assert_array_equal(r.frame_force_k[:, :nf], b.frame_force_k[:, :nf])
+    np.testing.assert_array_equal(r.frame_force_k[:, nf:], 0.0)
+    with pytest.raises(ValueError):
+        with_rail_heads(assemble(equations_vehicle(_case(irregularities=[]))), 60.0, 3e7, 0.0)
+
+
+def test_rail_head_mass_default_and_field():
+    """The rail head's mass: track.rail_lateral_mass when given (written into the resolved
+    case only then, so no earlier case's hash moves), else RAIL_HEAD_MASS; a mass outside
+    1 kg .. 1 t is refused naming the field."""
+    from railforce.climb.vehicle import RAIL_HEAD_MASS, rail_head
+
+    case = _case(irregularities=[])
+    assert rail_head(case.track) == (RAIL_HEAD_MASS, 30e6, 30e3)
+    assert "rail_lateral_mass" not in case.model_dump(mode="json")["track"]
+    heavy = _case(irregularities=[], **{"track.rail_lateral_mass": "66 kg"})
+    assert rail_head(heavy.track)[0] == pytest.approx(66.0)
+    assert heavy.model_dump(mode="json")["track"]["rail_lateral_mass"] == pytest.approx(66.0)
+    with pytest.raises(CaseError, match="rail_lateral_mass"):
+        _case(irregularities=[], **{"track.rail_lateral_mass": "2 t"})
+
+
 @pytest.fixture(scope="module")
 def straight():
     """The paper's vehicle on straight ideal track with profile contact, both models."""
@@ -87,7 +129,11 @@ def test_static_state_carries_the_axle_loads(straight):
     z = [labels.index(f"ws{i}.z") for i in range(1, 5)]
     # 1e-4 of g: the Newton of the static state stops at ~1e-5 of the load (the grid's noise)
     assert np.max(np.abs(acc[z])) < 1e-3
+    # the rail heads at their static place carry their wheels' static lateral forces
+    rails = [labels.index(f"ws{i}_rail_{s}.y") for i in range(1, 5) for s in ("left", "right")]
+    assert np.max(np.abs(acc[rails])) < 1e-6
     assert np.all(h["lift"][0] == 0.0)
+    assert np.all(h["rail_shift"][0] == 0.0)
     assert not np.any(h["flange_contact"][0])
 
 
@@ -127,10 +173,11 @@ def test_derailed_event_from_the_run():
     run = SimpleNamespace(histories=h, wheelsets=["ws1"], x=30.0 * t,
                           wheelset_lag=np.zeros(1), t=t, case=case,
                           solver={"derailed": {"t_s": 0.9, "x_m": 27.0, "wheelset": "ws1",
-                                               "wheel": "right"}})
+                                               "wheel": "right", "mode": "wheel drop"}})
     events = detect_events(run, 1.0)
-    assert [(e["kind"], e["wheelset"], e["wheel"], e["x_m"]) for e in events] == [
-        ("derailed", "ws1", "right", 27.0)]
+    assert [(e["kind"], e["wheelset"], e["wheel"], e["x_m"], e["mode"]) for e in events] == [
+        ("derailed", "ws1", "right", 27.0, "wheel drop")]
+    assert "fell off its rail" in events[0]["message"]
 
 
 def test_climb_at_rest_is_refused():
@@ -151,30 +198,60 @@ def _paper(model, amplitude):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("amplitude", ["3 mm", "6 mm"])
-def test_paper_case_frame_force_agrees_with_the_table_model(amplitude):
+def test_paper_case_frame_force_agrees_with_the_table_model(amplitude, monkeypatch):
     """The paper's case with profiles (30 m/s, 70 m): the frame force of ws1 agrees with
-    contact.model: profile within 12 %, at 3 mm (no flange contact in either model; sum(Y) of
-    ws1 too) and at the paper's 6 mm. The two share the profiles' geometry (test above); the
-    tolerance is the two differences known before the runs (docs/climb.md 7.3): the table
-    model turns the wheel at v / r0 with the nominal radius r0, 0.255 mm above the centred
-    tread contact's, a mean braking force of ~6 kN per wheel that takes 7 % of the lateral
-    creep force's friction (mu Q = 16.8 kN), and FASTSIM's saturation against Polach's (a few
-    %). The directing force is not compared: the climb contact's rail is rigid, the table
-    model's flange acts through the rail's 30 MN/m (docs/climb.md 7.2)."""
+    contact.model: profile within 12 %, at 3 mm (light or no flange contact; sum(Y) of ws1
+    too) and at the paper's 6 mm. The two share the profiles' geometry (test above); the
+    tolerance is FASTSIM's saturation against Polach's (a few %) and the contact angle at
+    which the flange's normal force is taken. At 3 mm the comparison is like with like: the
+    climb contact without the tread's spin, which the tables leave out (with it the climb
+    model's ws1 frame force is 14 % lower, docs/climb.md 7.3; at 6 mm the flange bounds the
+    excursion in both models and the spin is kept)."""
+    import dataclasses
+
+    import railforce.climb.vehicle as cv
     from railforce.simulation import simulate
 
+    if amplitude == "3 mm":
+        orig = cv._setup_of
+        monkeypatch.setattr(cv, "_setup_of",
+                            lambda case: dataclasses.replace(orig(case), spin=False))
     peaks = {}
     for model in ("profile", "climb"):
         r = simulate(_paper(model, amplitude))
         w = r.window
         h = r.histories
-        if amplitude == "3 mm":
-            assert not np.any(h["flange_contact"][w])
         peaks[model] = (np.abs(h["frame_force"][w, 0]).max(),
                         np.abs(h["lateral_force"][w, 0].sum(axis=1)).max())
     assert peaks["climb"][0] == pytest.approx(peaks["profile"][0], rel=0.12)
     if amplitude == "3 mm":
         assert peaks["climb"][1] == pytest.approx(peaks["profile"][1], rel=0.12)
+
+
+@pytest.mark.slow
+def test_paper_case_flange_on_the_rail_heads():
+    """The paper's case (6 mm): the flange strikes a rail head on the track's 30 MN/m, as the
+    table model's flange acts through it. (1) The directing force of ws1 is the table model's
+    within 20 %: the two differ in the contact angle at which the normal force is taken
+    (N = H / sin(delta): the table's angle is frozen at first touch, the elastic contact's
+    follows the flank, 60-70 deg: up to 8 %) and in the saturation (FASTSIM against Polach,
+    the frame force's 12 %). On the rigid rail it was 2.9 times. (2) Hooke: where a rail head
+    is deflected most, its deflection is its wheel's lateral force (less the static force)
+    over the stiffness within 5 %: at the 2.5 s period of the excitation the head's inertia
+    and damping (60 kg, 30 kN s/m on 30 MN/m: 112 Hz) carry almost nothing."""
+    from railforce.simulation import simulate
+
+    runs = {m: simulate(_paper(m, "6 mm")) for m in ("profile", "climb")}
+    d = {m: np.nanmax(r.histories["directing_force"][r.window, 0], axis=0)
+         for m, r in runs.items()}
+    np.testing.assert_allclose(d["climb"], d["profile"], rtol=0.20)
+    h = runs["climb"].histories
+    shift = h["rail_shift"][:, 0]                       # ws1, (T, 2)
+    f_out = h["lateral_force"][:, 0] * np.array([-1.0, 1.0])   # toward each field side
+    for j in range(2):
+        k = int(np.argmax(shift[:, j]))
+        assert shift[k, j] > 5e-4                       # the flange's, not the tread's
+        assert shift[k, j] == pytest.approx((f_out[k, j] - f_out[0, j]) / 30e6, rel=0.05)
 
 
 def test_integration_stops_when_a_flange_tip_passes_the_crown(straight):
@@ -198,7 +275,8 @@ def test_integration_stops_when_a_flange_tip_passes_the_crown(straight):
 @pytest.mark.slow
 def test_simulate_ends_with_the_derailed_event(monkeypatch, tmp_path):
     """Through simulate and the CLI: a run whose flange tip passes the crown ends there, with
-    the event 'derailed' first, the verdict undetermined (nothing evaluated after it), and
+    the event 'derailed' first (mode flange climb), the verdict violated (the derailed wheel's
+    criteria decided by it, as a lifted wheel's), and
     summary.json written even when it happens before the results count. (The rails' crown is
     lowered by 28.5 mm, so the new flange's tip is 0.3 mm below it at rest and the first
     flange contact of the paper's sinusoid lifts it over.)"""
@@ -233,4 +311,6 @@ def test_simulate_ends_with_the_derailed_event(monkeypatch, tmp_path):
     first = summary["events"][0]
     assert (first["kind"], first["wheelset"]) == ("derailed", "ws1")
     assert first["x_m"] < 40.0
-    assert summary["verdict"]["status"] == "undetermined"
+    assert first["mode"] == "flange climb"
+    # a wheel the simulation saw derail decides its criteria as a lifted wheel does (Y/Q inf)
+    assert summary["verdict"]["status"] == "violated"

@@ -72,6 +72,11 @@ N_META = 9
 N_PRM = 17
 #: a contact region counts as the flange's above this contact angle [rad] (as railforce climb)
 FLANGE_ANGLE = ClimbSetup().flange_angle
+#: a wheel this far below the height at which its rail carried it in the static state [m] has
+#: dropped off its rail (wheel drop: the rail head is no longer under its tread; riding on its
+#: outer chamfer, a 1520 mm or S1002 wheel sits at most ~5 mm lower, and Hertz's approach is
+#: below 0.3 mm): the run ends derailed, as at a flange tip above the crown
+DROP_DEPTH = 0.010
 
 
 @dataclass
@@ -140,10 +145,16 @@ def wheelset_climb(W, R, meta, sizes, hz, prm, y, z, phi, psi, yd, zd, phid, psi
         mz_t += mz
         ps = sgn * phi
         datum = meta[_M_DATUM, side]
-        margin[side] = ((datum + meta[_M_TIPY, side]) * math.sin(ps)
-                        + meta[_M_TIPB, side] * math.cos(ps) + zr - meta[_M_CROWN, side])
+        r0 = meta[_M_R, side]
+        ps0 = sgn * phi0
+        lift = ((zr + datum * math.sin(ps) - r0 * math.cos(ps))
+                - (z0 + datum * math.sin(ps0) - r0 * math.cos(ps0)))
+        # derailed: the flange tip above the rail's crown (flange climb), or the wheel fallen
+        # DROP_DEPTH below where its rail carried it (wheel drop: no rail under its tread)
+        margin[side] = max((datum + meta[_M_TIPY, side]) * math.sin(ps)
+                           + meta[_M_TIPB, side] * math.cos(ps) + zr - meta[_M_CROWN, side],
+                           -lift - DROP_DEPTH)
         if full:
-            r0 = meta[_M_R, side]
             creep_lat = 0.0
             creep_lon = 0.0
             fl_n = 0.0
@@ -170,9 +181,6 @@ def wheelset_climb(W, R, meta, sizes, hz, prm, y, z, phi, psi, yd, zd, phid, psi
                         rr_t = r[15]
                 if r[2] > 0.0 and r[1] > angle:
                     angle = r[1]
-            ps0 = sgn * phi0
-            lift = ((zr + datum * math.sin(ps) - r0 * math.cos(ps))
-                    - (z0 + datum * math.sin(ps0) - r0 * math.cos(ps0)))
             o = out[row]
             o[W_CREEP_LATERAL, side] = creep_lat
             o[W_CREEP_LONGITUDINAL, side] = creep_lon
