@@ -739,7 +739,9 @@ def critical(
     criterion: Annotated[str, typer.Option(
         "--criterion", "-c", help="The criterion, as in summary.json: one that 'railforce "
                                   "criteria' lists (derailment_yq_2m, wheel_unloading, ...), "
-                                  "or any.", show_default=False)],
+                                  "any, or derailed (contact.model: climb: the wheel "
+                                  "actually derails in the simulation).",
+        show_default=False)],
     low: Annotated[str, typer.Option("--from", help="Lowest value, with its unit, e.g. "
                                                     "'10 m/s'.", show_default=False)],
     high: Annotated[str, typer.Option("--to", help="Highest value, e.g. '50 m/s'.",

@@ -26,7 +26,7 @@ from railforce.batch.common import (
 )
 from railforce.batch.executors import InProcessExecutor
 from railforce.batch.planning import DEFAULT_MAX_CHUNK, DEFAULT_MEMORY
-from railforce.batch.states import _RANK, STATES, _event_text, evaluation_state
+from railforce.batch.states import _RANK, DERAILED, STATES, _event_text, evaluation_state
 from railforce.batch.store import _ROLE_WORD, _execute, _inputs_of, _Progress, _seal, _Store
 from railforce.batch.table import _csv_text
 from railforce.case.sweep import BaseCase, SweepCase, expand_cases, parse_parameter
@@ -321,8 +321,9 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
     empty, new or a search folder (a batch folder is refused).
     """
     known = registry.names()
-    if criterion != "any" and criterion not in known:
-        raise BatchError(f"unknown criterion '{criterion}'; one of: any, {', '.join(known)}")
+    if criterion not in ("any", DERAILED) and criterion not in known:
+        raise BatchError(f"unknown criterion '{criterion}'; one of: any, {DERAILED} (contact."
+                         f"model: climb), {', '.join(known)}")
     if scan < 2 or per_iteration < 1:
         raise BatchError("scan needs at least 2 points and per_iteration at least 1")
     a, unit = _split_unit(low)

@@ -105,6 +105,34 @@ def _creep_flags(summary: dict, kind: str) -> tuple[bool | None, float | None]:
     return None, None
 
 
+#: the pseudo-criterion "the wheel actually derailed in the simulation" (contact.model: climb,
+#: docs/climb.md): violated at the run's derailed event, satisfied when the run reached its
+#: end without one; a run on another contact model cannot say (undetermined)
+DERAILED = "derailed"
+
+
+def _derailed_state(summary: dict) -> dict[str, Any]:
+    """:func:`evaluation_state` of the :data:`DERAILED` pseudo-criterion."""
+    model = (summary.get("contact") or {}).get("contact_model")
+    event = next((e for e in summary.get("events") or [] if e.get("kind") == DERAILED), None)
+    start, end = _stretch(summary)
+    out = {"margin": None, "governing": None, "value": None, "limit": None,
+           "verdict_status": (summary.get("verdict") or {}).get("status"),
+           "creep_above_friction": None, "creep_to_friction_max": None,
+           "model_valid": None, "first_event": event, "evaluated_from_x_m": start,
+           "evaluated_to_x_m": end, "error": None}
+    if event is not None:
+        return {**out, "state": "violated", "reason": event.get("message"),
+                "governing": f"{DERAILED}.{event.get('wheelset')}.{event.get('wheel')}",
+                "value": event.get("x_m"), "model_valid": True}
+    if model != "climb":
+        return {**out, "state": "undetermined", "reason": (
+            f"the derailed criterion needs contact.model: climb (the only model that follows "
+            f"a wheel off its rail); this run is on {model or 'an unknown model'}")}
+    return {**out, "state": "satisfied", "model_valid": True,
+            "reason": "no wheel derailed over the whole run"}
+
+
 def evaluation_state(summary: dict | None, criterion: str = "any",
                      error: dict | None = None) -> dict[str, Any]:
     """What one run says about ``criterion`` (a kind of :data:`CRITERIA`, or "any"), with the
@@ -131,6 +159,8 @@ def evaluation_state(summary: dict | None, criterion: str = "any",
                 "verdict_status": "undetermined", "creep_above_friction": None,
                 "creep_to_friction_max": None, "model_valid": None, "first_event": None,
                 "evaluated_from_x_m": None, "evaluated_to_x_m": None, "error": message}
+    if criterion == DERAILED:
+        return _derailed_state(summary)
     valid = _model_valid(summary)
     event = _first_event(summary)
     verdict = summary.get("verdict") if isinstance(summary.get("verdict"), dict) else None
