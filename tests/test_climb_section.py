@@ -126,18 +126,19 @@ def test_the_climbing_wheel_is_the_derailed_one_else_the_highest():
 
 def test_key_instants():
     """The flange first at 45 deg, the largest angle, the largest lift, the derailment (or
-    the end); a row named twice is drawn once; a wheel never on its flange has no 'flange'
-    instant."""
+    the end); a row that is several of these is drawn once with all its names (a run that
+    derails at its largest angle keeps 'derailed'); a wheel never on its flange has no
+    'flange' instant."""
     from railforce.climb.section import key_instants
 
     deg = np.array([2, 3, 30, 46, 60, 70, 72, 71, np.nan, 65.0])
     lift = np.array([0, 0, 0, 0.5, 1, 3, 6, 9, 7, 8]) * 1e-3
     rows = key_instants(np.radians(deg), lift, True)
-    assert rows == [("flange", 3), ("angle", 6), ("lift", 7), ("derailed", 9)]
+    assert rows == [(("flange",), 3), (("angle",), 6), (("lift",), 7), (("derailed",), 9)]
     rows = key_instants(np.radians(deg), lift, False)
-    assert rows[-1] == ("end", 9)
-    low = key_instants(np.radians(np.full(10, 3.0)), np.linspace(0, 1e-3, 10), False)
-    assert [name for name, _ in low] == ["angle", "lift"] and low[-1][1] == 9
+    assert rows[-1] == (("end",), 9)
+    low = key_instants(np.radians(np.linspace(2.0, 3.0, 10)), np.linspace(0, 1e-3, 10), True)
+    assert low == [(("angle", "lift", "derailed"), 9)]
 
 
 def _climb_histories(n=6):

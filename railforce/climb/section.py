@@ -1,6 +1,6 @@
 """A wheel on its rail in the track's cross-section: the one drawing of ``railforce climb
 --animate`` and of the vehicle on ``contact.model: climb`` (its animation beside the result
-files and the report's cross-sections; docs/climb.md sections 1 and 7.5).
+files and the report's cross-sections; docs/climb.md sections 1 and 7.6).
 
 :class:`WheelOnRail` draws one wheel's profile over its rail's into a matplotlib ``Axes``
 where a state puts it: the wheelset's lateral position, centre height and roll relative to
@@ -14,8 +14,8 @@ at which the elastic contact carries the static wheel loads, found again from th
 :func:`railforce.climb.vehicle.climb_arrays`: the run does not store it) and takes off the
 rails' displacements, so that each wheel is placed relative to its rail exactly as the
 contact saw it. :func:`contact_points` finds the loaded contact regions of such a state on
-the profiles (as :func:`railforce.climb.model.wheel_forces` does: every run of grid points
-where the wheel penetrates its rail is one region), :func:`climbing_wheel` the wheel that
+the profiles (by :func:`railforce.climb.model.wheel_forces`: every run of grid points where
+the wheel penetrates its rail is one region), :func:`climbing_wheel` the wheel that
 climbed highest, :func:`key_instants` the instants a report shows and
 :func:`write_vehicle_animation` the GIF (matplotlib.animation with Pillow).
 """
@@ -57,12 +57,14 @@ class WheelOnRail:
     side coordinate from the rail's origin toward its field side [mm], the vertical the
     height above the rails' origin level [mm]. ``shifted``: also draw the rail head at its
     static place (dashed) when it is drawn deflected (:meth:`draw`'s ``shift``).
+    ``legend_loc``, ``legend_kw``: where the legend goes (matplotlib's ``loc`` and further
+    arguments, e.g. ``bbox_to_anchor`` to put it below the axes).
     """
 
     def __init__(self, ax, side, *, text=None, title: str = "", xlim=(-50.0, 40.0),
                  ylim=(-35.0, 45.0), shifted: bool = False, note_size: float = 8,
                  legend_size: float = 7, title_size: float = 9, marker_size: float = 4,
-                 legend_loc: str = "lower right"):
+                 legend_loc: str = "lower right", legend_kw: dict | None = None):
         tx = {**SECTION_TEXT, **(text or {})}
         self.side = side
         self.u0 = side.rail_offset
@@ -87,7 +89,7 @@ class WheelOnRail:
         ax.set_ylabel(tx["height"])
         ax.set_title(title, fontsize=title_size)
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=legend_size, loc=legend_loc)
+        ax.legend(fontsize=legend_size, loc=legend_loc, **(legend_kw or {}))
 
     def draw(self, y: float, z: float, phi: float, points_u, note: str,
              shift: float = 0.0) -> tuple:
@@ -237,29 +239,29 @@ def climbing_wheel(lift: np.ndarray, events=(), wheelsets=()) -> tuple[int, int]
     return int(i), int(j)
 
 
-def key_instants(angle: np.ndarray, lift: np.ndarray, derailed: bool) -> list[tuple[str, int]]:
-    """The rows a report draws of one wheel's histories (``angle`` [rad], ``lift`` [m], (n,)):
-    ``flange`` its contact angle first at FLANGE_DEG or more, ``angle`` the largest contact
-    angle, ``lift`` the largest lift, and ``derailed`` (the run stopped there) or ``end``, the
-    last row. A row already listed under an earlier name is not repeated; a wheel that never
-    touched its flange has no ``flange`` row."""
+def key_instants(angle: np.ndarray, lift: np.ndarray,
+                 derailed: bool) -> list[tuple[tuple[str, ...], int]]:
+    """The rows a report draws of one wheel's histories (``angle`` [rad], ``lift`` [m], (n,)),
+    each with what it is, in time order: ``flange`` its contact angle first at FLANGE_DEG or
+    more, ``angle`` the largest contact angle, ``lift`` the largest lift, and ``derailed``
+    (the run stopped after it) or ``end``, the last row. A row that is several of these is
+    drawn once with all its names; a wheel that never touched its flange has no ``flange``
+    row."""
     ang = np.nan_to_num(np.asarray(angle, float), nan=-np.inf)
     lft = np.nan_to_num(np.asarray(lift, float), nan=-np.inf)
-    rows: list[tuple[str, int]] = []
+    named: list[tuple[str, int]] = []
     on = np.flatnonzero(ang >= math.radians(FLANGE_DEG))
     if on.size:
-        rows.append(("flange", int(on[0])))
+        named.append(("flange", int(on[0])))
     if np.isfinite(ang).any():
-        rows.append(("angle", int(np.argmax(ang))))
+        named.append(("angle", int(np.argmax(ang))))
     if np.isfinite(lft).any():
-        rows.append(("lift", int(np.argmax(lft))))
-    rows.append(("derailed" if derailed else "end", len(ang) - 1))
-    seen, out = set(), []
-    for name, k in rows:
-        if k not in seen:
-            seen.add(k)
-            out.append((name, k))
-    return sorted(out, key=lambda r: r[1])
+        named.append(("lift", int(np.argmax(lft))))
+    named.append(("derailed" if derailed else "end", len(ang) - 1))
+    rows: dict[int, list[str]] = {}
+    for name, k in named:
+        rows.setdefault(k, []).append(name)
+    return [(tuple(rows[k]), k) for k in sorted(rows)]
 
 
 def animation_rows(t: np.ndarray, angle: np.ndarray, frames: int = ANIMATION_FRAMES,

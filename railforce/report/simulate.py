@@ -1398,15 +1398,16 @@ def climb_section(case, summary: dict, result, lang: Lang,
     out = []
     for n, (what, k) in enumerate(instants):
         with figures.matplotlib.rc_context(figures.RC):
-            fig = figures.Figure(figsize=(figures.WIDTH_IN, 3.0), dpi=100)
-            fig.subplots_adjust(left=0.08, right=0.98, top=0.90, bottom=0.15, wspace=0.25)
+            fig = figures.Figure(figsize=(figures.WIDTH_IN, 3.9), dpi=100)
+            fig.subplots_adjust(left=0.08, right=0.98, top=0.93, bottom=0.36, wspace=0.25)
             axes = fig.subplots(1, 2)
             for s, ax in enumerate(axes):
                 view = WheelOnRail(
                     ax, states.sides[i][s], text=text,
                     title=t("cs_fig_title", side=t(SIDES[s])), shifted=shifted,
                     xlim=xlim, ylim=ylim, note_size=6.5, legend_size=6, title_size=8,
-                    marker_size=4, legend_loc="upper right")
+                    marker_size=4, legend_loc="upper center",
+                    legend_kw=dict(bbox_to_anchor=(0.5, -0.2), ncol=1, frameon=False))
                 lines = [t("cs_note_lift", lift=L.qty(h["lift"][k, i, s] * 1e3, "mm", 2),
                            angle=L.qty(math.degrees(h["contact_angle"][k, i, s]), "deg", 1)),
                          # the symbols are the same in both languages
@@ -1421,7 +1422,8 @@ def climb_section(case, summary: dict, result, lang: Lang,
                           "\n".join(lines), shift=float(states.shift[k, i, s]))
             uri = figures.to_data_uri(fig, lang)
         out.append({"id": f"fig-climb-section-{n + 1}", "uri": uri,
-                    "caption": t("cs_caption", ws=ws, what=t(f"cs_at_{what}"),
+                    "caption": t("cs_caption", ws=ws,
+                                 what=L.join([t(f"cs_at_{w}") for w in what]),
                                  time=L.qty(float(result.t[k]), "s", 3),
                                  x=L.qty(float(x_ws[k]), "m", 2))})
     why = t("cs_why_derailed") if derailed else t(
@@ -1651,7 +1653,10 @@ def build_context(folder: str | Path, lang: Lang, *, command: str, report_date,
         "creep_lat": kn(ws["creep_force_lateral_max_kN"]),
         "creep_long": kn(ws["creep_force_longitudinal_max_kN"]),
         "directing": kn(ws["directing_force_max_kN"]), "yq": L.num(ws["y_q_max"], 3),
-        "qmin": kn(min(w["wheel_load_min_kN"] for w in ws["wheels"].values())),
+        # null when no sample counted (a run on contact.model: climb that derailed before
+        # its results count)
+        "qmin": kn(min((w["wheel_load_min_kN"] for w in ws["wheels"].values()
+                        if w["wheel_load_min_kN"] is not None), default=None)),
     } for ws in summary["wheelsets"]]
     wheels = []
     for ws in summary["wheelsets"]:
