@@ -268,3 +268,42 @@ def test_simulate_writes_the_animation_and_the_report_reads_it(tmp_path):
             np.testing.assert_allclose(lift, stored.histories["lift"][:, i, j], atol=1e-9)
     sec = climb_section(case, run.summary, stored, Lang("en"), out)
     assert sec["figures"] and gif.name in sec["text"]
+
+
+@pytest.mark.slow
+def test_a_derailed_run_animates_and_reports_the_derailed_wheel(monkeypatch, tmp_path):
+    """A run stopped by the derailed event (the rails' crown lowered by 28.5 mm, as
+    test_vehicle_climb's stop: the new flange's tip passes it at the first flange contact,
+    before the results count): the GIF is of the wheel the event names, and the report's
+    context builds (the maxima of a run with no sample counted are null) with the section
+    naming the derailment at its last instant."""
+    from datetime import date
+
+    import railforce.climb.vehicle as cv
+    from railforce.report.i18n import Lang
+    from railforce.report.simulate import build_context
+    from railforce.simulation import simulate
+
+    orig = cv._pair_arrays
+
+    def lowered(prepared):
+        w, r, meta, sizes, h = orig(prepared)
+        meta = meta.copy()
+        meta[cv._M_CROWN] -= 0.0285
+        return w, r, meta, sizes, h
+
+    monkeypatch.setattr(cv, "_pair_arrays", lowered)
+    raw = _raw()
+    raw["track"]["irregularities"] = [
+        {"type": "sinusoid", "plane": "lateral", "rail": "both", "amplitude": "6 mm",
+         "wavelength": "15 m", "phase": "0 deg", "start": "2 m", "fade_in": "5 m"}]
+    result = simulate(resolve_case(raw, base_dir=SAMPLES))
+    event = result.events[0]
+    assert event["kind"] == "derailed"
+    out = result.write(tmp_path / "out")
+    gif = out / f"climb-{event['wheelset']}-{event['wheel']}.gif"
+    assert gif.is_file()
+    ctx = build_context(out, Lang("en"), command="test", report_date=date(2026, 12, 17))
+    sec = ctx["results"]["climb_sections"]
+    assert "derailed" in sec["text"] and gif.name in sec["text"]
+    assert "before the derailment" in sec["figures"][-1]["caption"]
