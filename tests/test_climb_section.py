@@ -307,3 +307,19 @@ def test_a_derailed_run_animates_and_reports_the_derailed_wheel(monkeypatch, tmp
     sec = ctx["results"]["climb_sections"]
     assert "derailed" in sec["text"] and gif.name in sec["text"]
     assert "before the derailment" in sec["figures"][-1]["caption"]
+
+
+def test_the_view_follows_the_flange_and_the_lift(case, static):
+    """The axes show the flange tip wherever the wheel goes (8 mm beyond it), a wheel risen
+    by 40 mm (15 mm above) and one dropped 12 mm off its rail (35 mm below, its flange's
+    depth); at rest the experiment's view, -50..40 by -35..45 mm, is kept where it suffices."""
+    from railforce.climb.section import view_limits
+
+    side = static[2][0][1]  # ws1's right wheel
+    rest = view_limits(side, [0.0])
+    assert rest[1] == (-35.0, 45.0) and rest[0][1] >= 40.0
+    tip = (side.datum + side.ye_fine[0] - side.rail_offset) * 1e3  # its flange tip, centred
+    far = view_limits(side, [0.0, 0.020])  # 20 mm to the left: the right flange inward
+    assert far[0][0] <= tip - 20.0 - 8.0 + 1e-9
+    assert view_limits(side, [0.0], lift=[0.0, 0.040])[1] == (-35.0, 55.0)
+    assert view_limits(side, [0.0], lift=[0.0, -0.012])[1] == (-47.0, 45.0)

@@ -117,15 +117,18 @@ def view_limits(side, y, shift=0.0, lift=0.0) -> tuple[tuple, tuple]:
     """The axis limits [mm] that show ``side``'s wheel over its rail at the lateral positions
     ``y`` [m] (any shape: every frame of an animation) with the rail heads' ``shift``: the
     rail's width, and the flange tip wherever it goes, 8 mm beyond; heights from 35 mm below
-    the rail's origin to 45 mm above it or 15 mm above the largest ``lift``."""
+    the rail's origin (or below the lowest ``lift``: a wheel that dropped off its rail) to
+    45 mm above it or 15 mm above the largest ``lift``."""
     y = np.nan_to_num(np.asarray(y, float))
     shift = np.nan_to_num(np.asarray(shift, float))
     u0 = side.rail_offset
     tip = (side.sign * y + side.datum + side.ye_fine[0] + shift - u0) * 1e3
     lo = min(-50.0, float(np.min(tip)) - 8.0, (side.u[0] - u0) * 1e3 - 8.0)
     hi = max(40.0, (side.u[-1] - u0) * 1e3 + 8.0)
-    top = max(45.0, float(np.nanmax(np.asarray(lift, float), initial=0.0)) * 1e3 + 15.0)
-    return (lo, hi), (-35.0, top)
+    lift = np.asarray(lift, float)
+    top = max(45.0, float(np.nanmax(lift, initial=0.0)) * 1e3 + 15.0)
+    bottom = min(-35.0, float(np.nanmin(lift, initial=0.0)) * 1e3 - 35.0)
+    return (lo, hi), (bottom, top)
 
 
 def contact_points(states: VehicleStates, row: int, wheelset: int, side: int, *,

@@ -1394,7 +1394,7 @@ def climb_section(case, summary: dict, result, lang: Lang,
     limits = [view_limits(states.sides[i][s], states.y[rows, i, s], states.shift[rows, i, s],
                           h["lift"][rows, i, s]) for s in (0, 1)]
     xlim = (min(a[0][0] for a in limits), max(a[0][1] for a in limits))
-    ylim = (-35.0, max(a[1][1] for a in limits))
+    ylim = (min(a[1][0] for a in limits), max(a[1][1] for a in limits))
     out = []
     for n, (what, k) in enumerate(instants):
         with figures.matplotlib.rc_context(figures.RC):
