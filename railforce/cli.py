@@ -59,6 +59,16 @@ def print_error(error: RailforceError) -> None:
         console.print(Text.assemble(("error: ", "bold red"), str(error)))
 
 
+#: Exit codes (docs/outputs.md, "Exit codes"): 0 done, 1 a user error (bad input, an output
+#: that cannot be written), 2 a usage error (click's: an unknown option, a missing argument;
+#: an existing output without --force), 3 an answer that is not given (an undetermined
+#: verdict or search, failed runs), 4 a violated verdict with --fail-on-violation. 2 is
+#: click's own code for usage errors, so a violation must not use it.
+EXIT_USER_ERROR = 1
+EXIT_UNDETERMINED = 3
+EXIT_VIOLATED = 4
+
+
 def user_errors(func: F) -> F:
     """Decorator for commands: a RailforceError becomes its message and exit code 1."""
 
@@ -299,9 +309,9 @@ def simulate(
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar.")] = False,
     fail_on_violation: Annotated[bool, typer.Option(
         "--fail-on-violation",
-        help="Exit with code 2 when a criterion is violated and 3 when the verdict is "
-             "undetermined (for scripts); without it a completed analysis exits 0 whatever "
-             "the verdict.")] = False,
+        help="Exit with code 4 when a criterion is violated and 3 when the verdict is "
+             "undetermined (for scripts; 2 is a usage error, docs/outputs.md 'Exit codes'); "
+             "without it a completed analysis exits 0 whatever the verdict.")] = False,
     report: Annotated[Path | None, typer.Option(
         "--report", help="Also write the PDF report of the result (see 'railforce report').")]
     = None,
@@ -460,9 +470,9 @@ def _simulate_claimed(resolved, case: Path, *, out: Path | None, force: bool,
     if fail_on_violation:
         status = (result.summary.get("verdict") or {}).get("status")
         if status == "violated":
-            raise typer.Exit(code=2)
+            raise typer.Exit(code=EXIT_VIOLATED)
         if status == "undetermined":
-            raise typer.Exit(code=3)
+            raise typer.Exit(code=EXIT_UNDETERMINED)
 
 
 # -- report (railforce.report) -------------------------------------------------------------
@@ -656,13 +666,14 @@ def batch(
     = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar.")] = False,
     fail_on_violation: Annotated[bool, typer.Option(
-        "--fail-on-violation", help="Exit with code 2 when any case is violated or "
-                                    "undetermined (not satisfied).")] = False,
+        "--fail-on-violation", help="Exit with code 4 when any case is violated, else 3 "
+                                    "when any is undetermined or failed.")] = False,
 ) -> None:
     """Run many cases (a sweep, or case files) through the batched core; resumable.
 
     Exit code 0 when every case completed, 3 when some failed (each is recorded with its
-    error in the table and in cases/<id>/error.json), 2 with --fail-on-violation.
+    error in the table and in cases/<id>/error.json); with --fail-on-violation 4 when any
+    case is violated, else 3 when any is undetermined or failed (docs/outputs.md).
     """
     from railforce.batch import parse_bytes, plan_chunks, run_batch
     from railforce.case.sweep import load_plan
@@ -717,14 +728,15 @@ def batch(
                                    f"{len(run.failed)} case(s) failed; their errors are in "
                                    "results.csv and cases/<id>/error.json (--retry-failed "
                                    "runs them again); they count as undetermined"))
-        raise typer.Exit(code=3)
-    if fail_on_violation and any(r.get("verdict") in ("violated", "undetermined")
-                                 for r in run.rows):
-        raise typer.Exit(code=2)
+    if fail_on_violation and any(r.get("verdict") == "violated" for r in run.rows):
+        raise typer.Exit(code=EXIT_VIOLATED)  # the definite finding first
+    if run.failed or (fail_on_violation and any(r.get("verdict") == "undetermined"
+                                                for r in run.rows)):
+        raise typer.Exit(code=EXIT_UNDETERMINED)
 
 
 #: exit code of 'railforce critical' when its answer is undetermined (docs/batch.md)
-CRITICAL_UNDETERMINED_EXIT = 3
+CRITICAL_UNDETERMINED_EXIT = EXIT_UNDETERMINED
 
 
 @app.command()

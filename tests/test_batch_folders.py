@@ -220,4 +220,4 @@ def test_batch_rows_carry_the_verdict_and_its_validity(tmp_path):
     assert "wheel_lift" in res.output and "violated" in res.output
     # --fail-on-violation sees it
     assert _batch(str(sweep), "--out", str(out), "--no-plots",
-                  "--fail-on-violation").exit_code == 2
+                  "--fail-on-violation").exit_code == 4  # violated (2: usage)

@@ -77,5 +77,5 @@ def test_malformed_case_exit_1_names_the_field(tmp_path):
 def test_fail_on_violation_exit_code(tmp_path):
     res = runner.invoke(app, ["simulate", str(SAMPLES / "criteria-violation.yaml"), "-q",
                               "--no-histories", "--fail-on-violation"])
-    assert res.exit_code == 2, res.output
+    assert res.exit_code == 4, res.output  # violated; 2 is a usage error
     assert "FAIL" in res.output

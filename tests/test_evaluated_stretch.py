@@ -84,14 +84,14 @@ def test_only_events_at_the_first_instant_decide(lifted):
         assert "decided_by_event" not in c["details"]
 
 
-def test_simulate_cli_writes_the_violated_lift_and_exits_2_with_fail_on_violation(tmp_path):
+def test_simulate_cli_writes_the_violated_lift_and_exits_4_with_fail_on_violation(tmp_path):
     import yaml
 
     case = tmp_path / "dip.yaml"
     case.write_text(yaml.safe_dump(_case([DIP], speed="40 m/s")))
     res = runner.invoke(app, ["simulate", str(case), "--out", str(tmp_path / "o"), "-q",
                               "--fail-on-violation"])
-    assert res.exit_code == 2, res.output
+    assert res.exit_code == 4, res.output  # violated (docs/outputs.md, exit codes)
     summary = json.loads((tmp_path / "o" / "summary.json").read_text())
     assert summary["verdict"]["status"] == "violated"
     assert "VIOLATED" in res.output and "NaN" not in res.output
