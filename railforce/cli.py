@@ -767,6 +767,9 @@ def critical(
     out: Annotated[Path | None, typer.Option(
         "--out", "-o", help="Folder for search.json, evaluations.csv and the evaluated cases "
                             "(a killed search resumes from it; not a batch folder).")] = None,
+    force: Annotated[bool, typer.Option(
+        "--force", help="Discard an incomplete search of other options that --out holds "
+                        "(its evaluated cases are kept and reused).")] = False,
     workers: Annotated[int | None, typer.Option("--workers", "-j", min=1,
                                                 help="Worker processes.")] = None,
     scheduler: Annotated[str | None, typer.Option("--scheduler",
@@ -777,8 +780,10 @@ def critical(
     violated: a scan, then k-section of the first crossing.
 
     Exit code 0 with an answer (bracketed, not violated, violated at --from), 1 for a user
-    error, 3 when the answer is undetermined (the first value that is not satisfied is a
-    failed run or one whose verdict cannot be given: the model left its range).
+    error (also an --out folder holding an incomplete search of other options, without
+    --force), 3 when the answer is undetermined (the first value that is not satisfied is a
+    failed run or one whose verdict cannot be given: the model left its range). Until the
+    search ends its search.json says "complete": false (docs/batch.md).
     """
     from rich.table import Table
 
@@ -799,7 +804,8 @@ def critical(
         with bar:
             res = find_critical(case, vary, low, high, criterion=criterion, tolerance=tol,
                                 scan=scan, per_iteration=per_iteration, fixed=fixed,
-                                out_dir=out, executor=executor, progress=update)
+                                out_dir=out, executor=executor, progress=update,
+                                force=force)
     finally:
         executor.close()
     table = Table(title=f"{vary} against {criterion} ({len(res.evaluations)} evaluations)",

@@ -17,6 +17,9 @@ CASES = "cases"
 PLOTS = "plots"
 SEARCH_MANIFEST = "search.json"
 SEARCH_TABLE = "evaluations.csv"
+#: the evaluations of a search that is still running (or was killed or failed): written as
+#: they come, renamed to nothing, replaced by SEARCH_TABLE when the search ends (docs/batch.md)
+SEARCH_PARTIAL_TABLE = "evaluations.partial.csv"
 FORMAT_VERSION = 1
 
 

@@ -17,6 +17,7 @@ from railforce.batch.common import (
     MANIFEST,
     PLOTS,
     SEARCH_MANIFEST,
+    SEARCH_PARTIAL_TABLE,
     SEARCH_TABLE,
     TABLE,
     BatchError,
@@ -108,7 +109,8 @@ def run_batch(plan: SweepPlan, out_dir: str | os.PathLike[str], *, executor=None
     if out.is_dir() and any(not p.name.startswith(".") for p in out.iterdir()):
         if (out / MANIFEST).exists():
             read_manifest(out)
-        elif (out / SEARCH_MANIFEST).exists() or (out / SEARCH_TABLE).exists():
+        elif any((out / n).exists() for n in (SEARCH_MANIFEST, SEARCH_TABLE,
+                                              SEARCH_PARTIAL_TABLE)):
             raise BatchError(f"{out} is a critical-search folder ({SEARCH_MANIFEST}); a batch "
                              "needs a folder of its own: choose another --out folder")
         elif not (out / CASES).is_dir():

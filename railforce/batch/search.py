@@ -4,7 +4,9 @@ criterion is violated, by a scan and k-section of the first crossing
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
+import json
 import os
 import shutil
 import tempfile
@@ -19,9 +21,11 @@ from railforce.batch.common import (
     CASES,
     MANIFEST,
     SEARCH_MANIFEST,
+    SEARCH_PARTIAL_TABLE,
     SEARCH_TABLE,
     BatchError,
     _json,
+    _now,
     _read_json,
 )
 from railforce.batch.executors import InProcessExecutor
@@ -216,7 +220,8 @@ def _check_search_folder(out: Path) -> None:
             f"{out} is a batch folder ({out / MANIFEST}); 'railforce critical' writes its "
             f"{SEARCH_MANIFEST}, {SEARCH_TABLE} and {CASES}/ into a folder of its own: choose "
             "another --out folder")
-    others = sorted(names - {SEARCH_MANIFEST, SEARCH_TABLE, CASES, "manifest.json"})
+    others = sorted(names - {SEARCH_MANIFEST, SEARCH_TABLE, SEARCH_PARTIAL_TABLE, CASES,
+                             "manifest.json"})
     if others:
         raise BatchError(f"{out} is not empty and not a critical-search folder (it holds "
                          f"{', '.join(others[:5])}); choose another --out folder")
@@ -285,6 +290,24 @@ def _search_validity(status: str, passing_ev: dict | None, upper_ev: dict | None
                            for e, role in governing]}, notes)
 
 
+def _request_text(request: dict) -> str:
+    """A search's options in words, for messages."""
+    unit = request.get("unit") or ""
+    u = f" {unit}" if unit and unit != "-" else ""
+    fixed = request.get("fixed") or {}
+    return (f"--vary {request.get('parameter')} --criterion {request.get('criterion')} "
+            f"--from {request.get('low'):.6g}{u} --to {request.get('high'):.6g}{u} --tol "
+            f"{request.get('tolerance'):.6g}{u} --scan {request.get('scan')} --per-iteration "
+            f"{request.get('per_iteration')}"
+            + "".join(f" --set {k}={v}" for k, v in fixed.items())
+            + f" on {request.get('base')}")
+
+
+def _same_request(a: Any, b: dict) -> bool:
+    """Whether the request recorded in a folder (``a``, read from JSON) is ``b``."""
+    return isinstance(a, dict) and json.loads(_json(a)) == json.loads(_json(b))
+
+
 #: the columns of evaluations.csv (docs/batch.md)
 EVALUATION_COLUMNS = (
     "value", "value_as_written", "state", "reason", "violated", "margin", "governing",
@@ -298,7 +321,8 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
                   scan: int = 7, per_iteration: int = 3, fixed: dict[str, Any] | None = None,
                   out_dir: str | os.PathLike[str] | None = None, executor=None,
                   memory_limit: int = DEFAULT_MEMORY, max_iterations: int = 30,
-                  progress: Callable[[float, int, str], None] | None = None) -> SearchResult:
+                  progress: Callable[[float, int, str], None] | None = None,
+                  force: bool = False) -> SearchResult:
     """The lowest value of ``parameter`` in [low, high] at which ``criterion`` is violated.
 
     The response of a vehicle is not monotonic in general (resonances, flange contact that
@@ -319,6 +343,12 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
     point. Evaluations are cached in ``out_dir/cases`` like a batch (a search that was killed
     resumes), with ``search.json`` and ``evaluations.csv`` beside them; ``out_dir`` must be
     empty, new or a search folder (a batch folder is refused).
+
+    While the search runs, ``search.json`` says ``"complete": false, "status": "incomplete"``
+    (with the options, and the error if it failed) and the evaluations so far are in
+    ``evaluations.partial.csv``; ``evaluations.csv`` and the answer in ``search.json`` are
+    written only when the search ends. A folder whose incomplete search had other options is
+    refused (:class:`BatchError`) unless ``force``; with the same options it is resumed.
     """
     known = registry.names()
     if criterion != "any" and criterion not in known:
@@ -351,11 +381,22 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
         base = BaseCase.from_file(base)
     out = Path(tempfile.mkdtemp(prefix="railforce-search-")) if own_dir else Path(out_dir)
     previous = {} if own_dir else (_read_json(out / SEARCH_MANIFEST) or {})
+    request = {"parameter": parameter, "criterion": criterion, "low": a, "high": b,
+               "tolerance": tol, "unit": unit or "-", "scan": scan,
+               "per_iteration": per_iteration, "max_iterations": max_iterations,
+               "fixed": dict(fixed or {}), "base": base.source}
     own_exec = executor is None
     executor = InProcessExecutor() if own_exec else executor
     store = _Store(out)
-    store.lock()
+    try:
+        store.lock()
+    except BaseException:
+        if own_exec:
+            executor.close()
+        raise
     t0 = time.perf_counter()
+    started = _now()
+    marked = [False]
     evaluations: list[dict] = []
     cache: dict[float, dict] = {}
     fixed = dict(fixed or {})
@@ -425,13 +466,52 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
         finished[0] += len(todo)
         _save()
 
+    def _mark(error: str | None = None) -> None:
+        """search.json while the search runs: incomplete, with what it was asked (a killed or
+        failed search leaves this, never an answer; docs/batch.md)."""
+        reason = ("the search did not finish: it failed (" + error + ")" if error else
+                  "the search is running, or was killed before it finished")
+        write_file_atomic(out / SEARCH_MANIFEST, _json({
+            "kind": "search", "railforce_version": __version__, "complete": False,
+            "status": "incomplete", "reason": reason + "; not an answer. Run the same "
+            "'railforce critical' again with this --out to resume it",
+            "error": error, "request": request, "parameter": parameter,
+            "unit": unit or "-", "criterion": criterion, "low": a, "high": b,
+            "tolerance": tol, "scan": scan, "per_iteration": per_iteration, "fixed": fixed,
+            "base": base.source, "started_utc": started, "updated_utc": _now(),
+            "evaluated": len(evaluations), "table": SEARCH_PARTIAL_TABLE,
+            "cases_folder": CASES,
+            "inputs": list(inputs.values()) or previous.get("inputs") or []}))
+        marked[0] = True
+
     def _save() -> None:
+        if own_dir:
+            return
         ordered = sorted(evaluations, key=lambda e: e["value"])
-        write_file_atomic(out / SEARCH_TABLE, _csv_text(list(EVALUATION_COLUMNS), ordered))
-        if not own_dir:
-            _seal(out, [SEARCH_TABLE, SEARCH_MANIFEST], "search")
+        write_file_atomic(out / SEARCH_PARTIAL_TABLE,
+                          _csv_text(list(EVALUATION_COLUMNS), ordered))
+        _mark()
+        _seal(out, [SEARCH_PARTIAL_TABLE, SEARCH_MANIFEST], "search")
 
     try:
+        resumed = None
+        if not own_dir and previous.get("complete") is False:
+            if not force and not _same_request(previous.get("request"), request):
+                old = previous.get("request")
+                raise BatchError(
+                    f"{out} holds an incomplete search"
+                    + (f" ({_request_text(old)})" if isinstance(old, dict) else "")
+                    + f", started {previous.get('started_utc', '?')}, that was killed or "
+                    "failed" + (f" ({previous['error']})" if previous.get("error") else "")
+                    + ": its search.json is not an answer. Run it again with its own options "
+                    "to resume it, choose another --out folder, or add --force to discard it "
+                    "and run this search there (the evaluated cases under cases/ are kept and "
+                    "reused where they match)")
+            resumed = previous
+        if not own_dir:  # from here on the folder says that it holds no answer yet
+            _mark()
+            (out / SEARCH_TABLE).unlink(missing_ok=True)  # a previous search's, or stale
+            _seal(out, [SEARCH_PARTIAL_TABLE, SEARCH_MANIFEST], "search")
         found = bracket_first_crossing(
             lambda values, it: {v: cache[v]["state"] for v in _evaluated(values, it)},
             a, b, tolerance=tol, scan=scan, per_iteration=per_iteration,
@@ -487,6 +567,17 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
                          "crossing is below the range; lower 'low'")
         if status == "undetermined" and reason:
             notes.append(f"undetermined: {reason}")
+        if resumed is not None:
+            notes.append(
+                f"resumed an incomplete search in this folder (started "
+                f"{resumed.get('started_utc', '?')}"
+                + (f", failed: {resumed['error']}" if resumed.get("error") else
+                   ", killed or interrupted") + f"; {resumed.get('evaluated', 0)} "
+                "evaluation(s) recorded then): the cases it had evaluated were reused"
+                if _same_request(resumed.get("request"), request) else
+                "--force: the incomplete search this folder held (" +
+                _request_text(resumed.get("request") or {}) + ") was discarded; its evaluated "
+                "cases were reused where they match")
         validity, validity_notes = _search_validity(status, passing_ev, upper_ev, ordered, u)
         notes += validity_notes
         before = {i.get("file"): i.get("sha256") for i in previous.get("inputs") or []
@@ -503,14 +594,23 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
                               upper=found.upper, upper_state=found.upper_state,
                               reason=reason, first_violated=first_violated,
                               validity=validity, counts=counts)
-        if not own_dir:
+        if not own_dir:  # the table first: a kill in between leaves search.json incomplete
+            write_file_atomic(out / SEARCH_TABLE, _csv_text(list(EVALUATION_COLUMNS), ordered))
             write_file_atomic(out / SEARCH_MANIFEST, _json({
-                **result.to_dict(), "base": base.source, "fixed": fixed,
-                "scan": scan, "per_iteration": per_iteration, "table": SEARCH_TABLE,
-                "cases_folder": CASES, "executor": executor.describe(),
-                "inputs": list(inputs.values())}))
+                **result.to_dict(), "complete": True, "request": request,
+                "base": base.source, "fixed": fixed, "scan": scan,
+                "per_iteration": per_iteration, "table": SEARCH_TABLE, "cases_folder": CASES,
+                "executor": executor.describe(), "started_utc": started,
+                "finished_utc": _now(), "inputs": list(inputs.values())}))
+            (out / SEARCH_PARTIAL_TABLE).unlink(missing_ok=True)
             _seal(out, [SEARCH_TABLE, SEARCH_MANIFEST], "search")
         return result
+    except BaseException as exc:
+        if marked[0] and not own_dir:  # say why the folder holds no answer
+            with contextlib.suppress(Exception):
+                _mark(f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__)
+                _seal(out, [SEARCH_PARTIAL_TABLE, SEARCH_MANIFEST], "search")
+        raise
     finally:
         if own_exec:
             executor.close()

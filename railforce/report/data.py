@@ -109,7 +109,17 @@ def folder_kind(folder: str | Path) -> str:
         if (folder / name).is_file():
             data = _read_json(folder / name)
             if isinstance(data, dict) and data.get("kind") == kind:
+                if kind == "search" and data.get("complete") is False:
+                    raise ReportError(  # a killed or failed search: no answer (docs/batch.md)
+                        f"{folder}: an incomplete critical search ({SEARCH_MANIFEST} says "
+                        f"\"complete\": false: {data.get('reason') or 'killed or failed'}); "
+                        "there is no answer to report")
                 return kind
+    if any((folder / n).is_file() for n in ("evaluations.csv", "evaluations.partial.csv")):
+        raise ReportError(f"{folder}: an incomplete critical search (its evaluations without "
+                          f"{SEARCH_MANIFEST}: a search killed or failed before railforce "
+                          "marked incomplete searches); "
+                          "run the same 'railforce critical' again with this --out to finish it")
     raise ReportError(f"{folder}: not a result folder of 'railforce simulate' ({SUMMARY} "
                       f"and {RESOLVED_CASE}), 'railforce batch' ({BATCH_MANIFEST}) or "
                       f"'railforce critical' ({SEARCH_MANIFEST})")
