@@ -13,7 +13,20 @@ Events (each with track position, time, wheelset, wheel and a sentence):
   at least ``climb_length`` of track (2 m, the EN 14363 window): friction no longer holds the
   flange down and climbing is predicted;
 - ``flange_overrun``: the wheel has moved outward past its clearance by more than the flange
-  height: in reality it would be over the rail head.
+  height: in reality it would be over the rail head;
+- ``rail_deflection``: the flange has pushed its rail's head aside by more than
+  :data:`RAIL_DEFLECTION_LIMIT` (16 mm). The elastic flange contact makes the flange's
+  penetration ``w - clearance`` the rail head's lateral deflection (``H = k_r pen + c_r ramp
+  w'``, docs/model.md); the gauge is widened by as much, and the opposite wheel is moved by
+  the clearance plus that deflection inward on its rail. The contact geometry railforce
+  computes covers outward displacements of -16 mm to +16 mm (the profile tables' range,
+  ``railforce.contact.tables.W_RANGE``): past 16 mm of deflection both wheels of the wheelset
+  are outside it (the flanging one at ``w_fc + pen`` > 16 mm, the other below -16 mm even at
+  zero clearance), whatever the contact model, and a rail rolled or pushed that far is not the
+  linear spring the model has. A soft rail (``track.rail_lateral_stiffness`` of kN/m) reaches
+  it at small forces. Wheel drop needs far more (the wheel's tread beyond the taping line, about
+  60 mm to its outer face, plus the rail head's half width), so the event makes the verdict
+  undetermined, not violated (docs/criteria.md §5).
 """
 
 from __future__ import annotations
@@ -21,6 +34,10 @@ from __future__ import annotations
 import numpy as np
 
 SIDES = ("left", "right")
+
+#: the largest lateral deflection of a rail head under the flange the model describes [m]:
+#: the lateral range of its contact geometry (railforce.contact.tables.W_RANGE, 16 mm)
+RAIL_DEFLECTION_LIMIT = 0.016
 
 
 def _runs(mask: np.ndarray):
@@ -62,6 +79,17 @@ def detect_events(result, nadal_limit: float, climb_length: float = 2.0) -> list
             if over.size:
                 add("flange_overrun", over[0],
                     "the wheel moved past its flange height beyond the clearance")
+            pen = h["outward"][:, i, j] - clearance[i, j]  # the rail head's deflection
+            pushed = np.flatnonzero(pen > RAIL_DEFLECTION_LIMIT)
+            if pushed.size:
+                k_r = float(result.case.track.rail_lateral_stiffness)
+                add("rail_deflection", pushed[0],
+                    f"the flange pushed the {side} rail's head up to {pen.max() * 1e3:.1f} mm "
+                    f"aside (its lateral deflection under track.rail_lateral_stiffness "
+                    f"{k_r * 1e-3:.6g} kN/m), more than the {RAIL_DEFLECTION_LIMIT * 1e3:.0f} mm "
+                    "the model covers (the gauge widened by as much, the other wheel moved as "
+                    "far on its rail, outside the contact geometry railforce computes)",
+                    deflection_max_m=float(pen.max()), limit_m=RAIL_DEFLECTION_LIMIT)
             above = (h["flange_contact"][:, i, j] > 0.5) & (h["y_q"][:, i, j] > nadal_limit)
             for a, b in _runs(above):
                 if x_ws[b - 1] - x_ws[a] >= climb_length:

@@ -254,8 +254,10 @@ def test_the_flange_overrun_event_uses_the_profiles_flange():
                              x=np.arange(n, dtype=float), t=np.arange(n, dtype=float),
                              wheelset_lag=np.zeros(4))
     events = detect_events(result, nadal_limit=0.9)
+    # 36 mm - 8.19 mm = 27.8 mm of penetration from t = 1 is also a rail head pushed past the
+    # 16 mm the model covers (railforce/events.py, rail_deflection)
     assert [(e["kind"], e["wheelset"], e["wheel"], e["t_s"]) for e in events] == [
-        ("flange_overrun", "ws1", "left", 3.0)]
+        ("rail_deflection", "ws1", "left", 1.0), ("flange_overrun", "ws1", "left", 3.0)]
 
 
 def test_the_flange_ellipse_takes_the_wheels_curvature_along_its_normal():

@@ -257,6 +257,11 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
     "event_flange_overrun": {"en": "flange overrun (outward beyond clearance + flange height)",
                              "uk": "перехід гребеня через головку рейки (зміщення назовні понад "
                                    "суму зазору та висоти гребеня)"},
+    "event_rail_deflection": {
+        "en": "rail pushed aside (the flange deflected the rail head laterally by more than "
+              "16 mm: the gauge widened beyond the model's range)",
+        "uk": "відтиснення рейки (гребінь змістив головку рейки вбік більш ніж на 16 мм: "
+              "ширина колії збільшилася понад межі застосовності моделі)"},
     "event_at": {"en": "{what} at x = {x}, t = {t}, {where}",
                  "uk": "{what} при x = {x}, t = {t}, {where}"},
     "warn_verdict_creep": {
@@ -1662,6 +1667,7 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
     "ev_short_wheel_lift": {"en": "wheel lift at", "uk": "відрив колеса при"},
     "ev_short_wheel_climb": {"en": "wheel climb at", "uk": "вкочування при"},
     "ev_short_flange_overrun": {"en": "flange overrun at", "uk": "перехід гребеня при"},
+    "ev_short_rail_deflection": {"en": "rail pushed aside at", "uk": "відтиснення рейки при"},
     "b_fig_margin_series": {
         "en": "Smallest margin of all criteria (the governing one) in each series against {x}"
               "{shown}: below zero a criterion is violated",
