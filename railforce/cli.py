@@ -128,6 +128,7 @@ def validate(
 
     bad = 0
     for path in files:
+        notes: list[str] = []
         try:
             if vehicle:
                 checked = load_vehicle_file(path)
@@ -141,10 +142,21 @@ def validate(
                     check_profile_fit([c.case for c in plan.cases])
                     summary = (f"sweep {plan.title}, {len(plan.cases)} case"
                                f"{'s' * (len(plan.cases) != 1)}, sha256 {plan.sha256[:12]}")
+                    from railforce.track.curvature import curvature_warnings
+
+                    sharp = [(c, w) for c in plan.cases for w in curvature_warnings(c.case)]
+                    if sharp:
+                        c, w = sharp[0]
+                        notes = [f"{len({id(c) for c, _ in sharp})} of {len(plan.cases)} "
+                                 f"cases (the first: case {c.index}, {c.label or c.case.title})"
+                                 f": {w}"]
                 else:
                     resolved = load_case(path)
                     check_profile_fit([resolved])  # do its profiles fit its track?
                     summary = f"{resolved.title}, sha256 {resolved.sha256[:12]}"
+                    from railforce.track.curvature import curvature_warnings
+
+                    notes = curvature_warnings(resolved, str(path), doc.lines)
         except RailforceError as error:
             bad += 1
             count = len(error.problems) if isinstance(error, CaseError) else 1
@@ -155,6 +167,8 @@ def validate(
                         else CaseError.single(str(path), str(error)))
         else:
             _out().print(Text.assemble(("OK", "bold green"), f" {path} ({summary})"))
+            for note in notes:  # outside the model's range: it runs, and says so
+                _err().print(Text.assemble(("warning: ", "bold yellow"), note))
     if bad:
         raise typer.Exit(code=1)
 

@@ -327,6 +327,10 @@ def _maxima(run, vehicle) -> tuple[list[WheelsetMaxima], list[str]]:
             "from the profiles (docs/model.md 4.2); the results there rest on that "
             "extrapolation")
     warnings.extend(contact_input_warnings(case))
+    # a lateral irregularity tighter than the model's 100 m radius (docs/track.md)
+    from railforce.track.curvature import curvature_warnings
+
+    warnings.extend(curvature_warnings(case))
     return out, warnings
 
 
