@@ -226,7 +226,7 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
                      roll_load, speed, r0, l0, n_t, n_f, sin_g1, tan_g1, q0_l, q0_r, c_x, c_y,
                      exponent, sat_mode, friction, clr_l, clr_r, k_rail, c_rail, root_width,
                      ramp_length, load_tol, load_passes, curvature, out, row, full,
-                     tab, t_l, t_r, t_w0, t_dw, friction_flange, ftab, f_l, f_r):
+                     tab, t_l, t_r, t_w0, t_dw, friction_flange, ftab, f_l, f_r, s_start):
     """The contact forces of one wheelset: ``(sum Y, M_z)`` on the wheelset.
 
     ``y, psi`` and rates: wheelset lateral displacement and yaw; ``eta_*``: lateral rail
@@ -235,13 +235,17 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
     ``curvature``: the track's at the wheelset (its frame turns at ``v kappa``). The
     wheel loads carry the roll moment ``r0 sum(Y)``, and ``sum(Y) = G(sum(Y))`` depends on them
     (normal components ``-Q tan(delta)``, ``K ~ Q^p``, saturation at ``mu Q``): the fixed point
-    is solved per wheelset by Newton's method from ``S = 0``, with the exact slope
+    is solved per wheelset by Newton's method from ``S = s_start`` (the caller's first guess:
+    :func:`railforce.solver.rhs.case_eval` extrapolates the wheelset's last two converged
+    values; 0 where it is not finite), with the exact slope
     ``G' = r0 / (2 l0) (tan d_L + tan d_R + dF_y,R/dQ_R - dF_y,L/dQ_L)`` over the loaded
     wheels (the creep forces' own load dependence from :func:`creep_forces_slope`); once the
     residual has changed sign, a step that leaves the bracket or does not halve it is
     replaced by bisection [4]. It stops when the residual is at most ``load_tol`` times the
-    static axle load, after at most ``load_passes`` evaluations: three on the benchmark's
-    case on average, where the secant method took four (docs/performance.md, section 5.2).
+    static axle load, after at most ``load_passes`` evaluations: 3.16 on the benchmark's case
+    on average from 0, where the secant method took four, 2.23 from the extrapolated guess
+    (docs/performance.md, sections 5.2, 5.3). The answer depends on the guess by at most the
+    tolerance.
 
     With ``full`` the per-wheel quantities are written into ``out[row]`` (``out`` of shape
     ``(rows, len(WHEEL_FIELDS), 2)``): the wheel loads are those in equilibrium with the
@@ -300,7 +304,9 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
     arm = l0 - 0.5 * (w_l + w_r)
     shift = ((q0_l + q0_r + q_sum) * (y - 0.5 * (eta_l + eta_r))
              + 0.5 * (w_l + w_r) * (q0_l - q0_r))
-    s_y = 0.0
+    # the first guess: the caller's (rhs.case_eval: extrapolated from the same wheelset's
+    # converged sum(Y) of its last two evaluations), 0 without one
+    s_y = s_start if abs(s_start) < math.inf else 0.0
     r_old = pos = neg = math.nan
     y_l = y_r = fy_l = fy_r = fx_l = fx_r = k_l = k_r = qt_l = qt_r = 0.0
     inv_arm = 1.0 / arm

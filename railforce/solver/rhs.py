@@ -219,7 +219,11 @@ def scratch(P):
             # reference point (value, d/ds, d2/ds2 of each channel), and per wheelset
             # curvature, d2(cant angle)/ds2, widening, d(widening)/ds, cant angle; track positions
             np.zeros(2 * P.nf + 4 * nws), np.zeros(P.nf), np.zeros((3, P.nb + 1, 5)),
-            np.zeros((5, nws)), np.zeros(max(nws, P.nb + 1)))
+            np.zeros((5, nws)), np.zeros(max(nws, P.nb + 1)),
+            # each case's and wheelset's sum(Y) of its last two evaluations at distinct times
+            # [t0, S0, t1, S1]: the first guess of the next one's wheel loads
+            # (wheel.wheelset_contact); nan: none yet
+            np.full((P.cp.shape[0], nws, 4), np.nan))
 
 
 @jit_leaf
@@ -301,6 +305,28 @@ def curve_frames(c, t, P, tbig, fcurve, dsg, wsd, pos):
 
 
 @jit_leaf
+def _first_guess(wm, t):
+    """The first guess of a wheelset's sum(Y) at time ``t`` from its last two evaluations
+    ``wm = [t0, S0, t1, S1]`` (:func:`scratch`): the line through them, not further out than
+    four times their distance in time, else ``S1`` (nan before the first evaluation)."""
+    t0, s0, t1, s1 = wm[0], wm[1], wm[2], wm[3]
+    if abs(t - t1) <= 4.0 * abs(t1 - t0):
+        return s1 + (s1 - s0) * ((t - t1) / (t1 - t0))
+    return s1
+
+
+@jit_leaf
+def _remember(wm, t, s):
+    """Keep a wheelset's converged sum(Y) ``s`` at time ``t`` for :func:`_first_guess` (a
+    second evaluation at the same time replaces the first)."""
+    if t != wm[2]:
+        wm[0] = wm[2]
+        wm[1] = wm[3]
+        wm[2] = t
+    wm[3] = s
+
+
+@jit_leaf
 def case_eval(c, t, x, P, sc, full):
     """Accelerations of case ``c`` at time ``t`` [s] for its state ``x`` (2 nf,).
 
@@ -311,7 +337,7 @@ def case_eval(c, t, x, P, sc, full):
     force (stiffness part, total), sum(Y) and the track position of each wheelset.
     """
     nf, nws = P.nf, P.nws
-    eta, vel, acc, big, fpres, qdd, wout, wsout, tbig, fcurve, dsg, wsd, pos = sc
+    eta, vel, acc, big, fpres, qdd, wout, wsout, tbig, fcurve, dsg, wsd, pos, warm = sc
     iv = c if P.af_val.shape[0] > 1 else 0
     v = P.cp[c, _V]
     curved = P.cp[c, _CURVED] != 0.0
@@ -400,7 +426,9 @@ def case_eval(c, t, x, P, sc, full):
             wp[_TANG1], wp[_Q0L], wp[_Q0R], wp[_CX], wp[_CY], cp[_KEXP], int(cp[_SAT]),
             cp[_MU], cp[_CLRL], cp[_CLRR], cp[_KRAIL], cp[_CRAIL], P.root_width, P.ramp,
             P.load_tol, P.load_passes, kappa, wout, i, full, P.tab, int(wp[_TL]),
-            int(wp[_TR]), cp[_TW0], cp[_TDW], cp[_MUF], P.ftab, int(wp[_FL]), int(wp[_FR]))
+            int(wp[_TR]), cp[_TW0], cp[_TDW], cp[_MUF], P.ftab, int(wp[_FL]), int(wp[_FR]),
+            _first_guess(warm[c, i], t))
+        _remember(warm[c, i], t, sum_y)
         qdd[iy] += sum_y
         qdd[ipsi] += m_z
         if full:
