@@ -59,6 +59,16 @@ def print_error(error: RailforceError) -> None:
         console.print(Text.assemble(("error: ", "bold red"), str(error)))
 
 
+#: Exit codes (docs/outputs.md, "Exit codes"): 0 done, 1 a user error (bad input, an output
+#: that cannot be written), 2 a usage error (click's: an unknown option, a missing argument;
+#: an existing output without --force), 3 an answer that is not given (an undetermined
+#: verdict or search, failed runs), 4 a violated verdict with --fail-on-violation. 2 is
+#: click's own code for usage errors, so a violation must not use it.
+EXIT_USER_ERROR = 1
+EXIT_UNDETERMINED = 3
+EXIT_VIOLATED = 4
+
+
 def user_errors(func: F) -> F:
     """Decorator for commands: a RailforceError becomes its message and exit code 1."""
 
@@ -118,6 +128,7 @@ def validate(
 
     bad = 0
     for path in files:
+        notes: list[str] = []
         try:
             if vehicle:
                 checked = load_vehicle_file(path)
@@ -131,10 +142,21 @@ def validate(
                     check_profile_fit([c.case for c in plan.cases])
                     summary = (f"sweep {plan.title}, {len(plan.cases)} case"
                                f"{'s' * (len(plan.cases) != 1)}, sha256 {plan.sha256[:12]}")
+                    from railforce.track.curvature import curvature_warnings
+
+                    sharp = [(c, w) for c in plan.cases for w in curvature_warnings(c.case)]
+                    if sharp:
+                        c, w = sharp[0]
+                        notes = [f"{len({id(c) for c, _ in sharp})} of {len(plan.cases)} "
+                                 f"cases (the first: case {c.index}, {c.label or c.case.title})"
+                                 f": {w}"]
                 else:
                     resolved = load_case(path)
                     check_profile_fit([resolved])  # do its profiles fit its track?
                     summary = f"{resolved.title}, sha256 {resolved.sha256[:12]}"
+                    from railforce.track.curvature import curvature_warnings
+
+                    notes = curvature_warnings(resolved, str(path), doc.lines)
         except RailforceError as error:
             bad += 1
             count = len(error.problems) if isinstance(error, CaseError) else 1
@@ -145,6 +167,8 @@ def validate(
                         else CaseError.single(str(path), str(error)))
         else:
             _out().print(Text.assemble(("OK", "bold green"), f" {path} ({summary})"))
+            for note in notes:  # outside the model's range: it runs, and says so
+                _err().print(Text.assemble(("warning: ", "bold yellow"), note))
     if bad:
         raise typer.Exit(code=1)
 
@@ -303,9 +327,9 @@ def simulate(
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar.")] = False,
     fail_on_violation: Annotated[bool, typer.Option(
         "--fail-on-violation",
-        help="Exit with code 2 when a criterion is violated and 3 when the verdict is "
-             "undetermined (for scripts); without it a completed analysis exits 0 whatever "
-             "the verdict.")] = False,
+        help="Exit with code 4 when a criterion is violated and 3 when the verdict is "
+             "undetermined (for scripts; 2 is a usage error, docs/outputs.md 'Exit codes'); "
+             "without it a completed analysis exits 0 whatever the verdict.")] = False,
     report: Annotated[Path | None, typer.Option(
         "--report", help="Also write the PDF report of the result (see 'railforce report').")]
     = None,
@@ -464,9 +488,9 @@ def _simulate_claimed(resolved, case: Path, *, out: Path | None, force: bool,
     if fail_on_violation:
         status = (result.summary.get("verdict") or {}).get("status")
         if status == "violated":
-            raise typer.Exit(code=2)
+            raise typer.Exit(code=EXIT_VIOLATED)
         if status == "undetermined":
-            raise typer.Exit(code=3)
+            raise typer.Exit(code=EXIT_UNDETERMINED)
 
 
 # -- report (railforce.report) -------------------------------------------------------------
@@ -660,13 +684,14 @@ def batch(
     = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar.")] = False,
     fail_on_violation: Annotated[bool, typer.Option(
-        "--fail-on-violation", help="Exit with code 2 when any case is violated or "
-                                    "undetermined (not satisfied).")] = False,
+        "--fail-on-violation", help="Exit with code 4 when any case is violated, else 3 "
+                                    "when any is undetermined or failed.")] = False,
 ) -> None:
     """Run many cases (a sweep, or case files) through the batched core; resumable.
 
     Exit code 0 when every case completed, 3 when some failed (each is recorded with its
-    error in the table and in cases/<id>/error.json), 2 with --fail-on-violation.
+    error in the table and in cases/<id>/error.json); with --fail-on-violation 4 when any
+    case is violated, else 3 when any is undetermined or failed (docs/outputs.md).
     """
     from railforce.batch import parse_bytes, plan_chunks, run_batch
     from railforce.case.sweep import load_plan
@@ -721,14 +746,15 @@ def batch(
                                    f"{len(run.failed)} case(s) failed; their errors are in "
                                    "results.csv and cases/<id>/error.json (--retry-failed "
                                    "runs them again); they count as undetermined"))
-        raise typer.Exit(code=3)
-    if fail_on_violation and any(r.get("verdict") in ("violated", "undetermined")
-                                 for r in run.rows):
-        raise typer.Exit(code=2)
+    if fail_on_violation and any(r.get("verdict") == "violated" for r in run.rows):
+        raise typer.Exit(code=EXIT_VIOLATED)  # the definite finding first
+    if run.failed or (fail_on_violation and any(r.get("verdict") == "undetermined"
+                                                for r in run.rows)):
+        raise typer.Exit(code=EXIT_UNDETERMINED)
 
 
 #: exit code of 'railforce critical' when its answer is undetermined (docs/batch.md)
-CRITICAL_UNDETERMINED_EXIT = 3
+CRITICAL_UNDETERMINED_EXIT = EXIT_UNDETERMINED
 
 
 @app.command()
@@ -761,6 +787,9 @@ def critical(
     out: Annotated[Path | None, typer.Option(
         "--out", "-o", help="Folder for search.json, evaluations.csv and the evaluated cases "
                             "(a killed search resumes from it; not a batch folder).")] = None,
+    force: Annotated[bool, typer.Option(
+        "--force", help="Discard an incomplete search of other options that --out holds "
+                        "(its evaluated cases are kept and reused).")] = False,
     workers: Annotated[int | None, typer.Option("--workers", "-j", min=1,
                                                 help="Worker processes.")] = None,
     scheduler: Annotated[str | None, typer.Option("--scheduler",
@@ -771,8 +800,10 @@ def critical(
     violated: a scan, then k-section of the first crossing.
 
     Exit code 0 with an answer (bracketed, not violated, violated at --from), 1 for a user
-    error, 3 when the answer is undetermined (the first value that is not satisfied is a
-    failed run or one whose verdict cannot be given: the model left its range).
+    error (also an --out folder holding an incomplete search of other options, without
+    --force), 3 when the answer is undetermined (the first value that is not satisfied is a
+    failed run or one whose verdict cannot be given: the model left its range). Until the
+    search ends its search.json says "complete": false (docs/batch.md).
     """
     from rich.table import Table
 
@@ -793,7 +824,8 @@ def critical(
         with bar:
             res = find_critical(case, vary, low, high, criterion=criterion, tolerance=tol,
                                 scan=scan, per_iteration=per_iteration, fixed=fixed,
-                                out_dir=out, executor=executor, progress=update)
+                                out_dir=out, executor=executor, progress=update,
+                                force=force)
     finally:
         executor.close()
     table = Table(title=f"{vary} against {criterion} ({len(res.evaluations)} evaluations)",
