@@ -121,7 +121,9 @@ def validate(
     from railforce.case.yamlio import read_yaml_file
 
     def check_profile_fit(cases):  # the simulation's modules only for profile cases
-        if any(getattr(c.contact, "model", "conicity") == "profile" for c in cases):
+        from railforce.contact.tables import reads_profiles
+
+        if any(reads_profiles(c) for c in cases):
             from railforce.simulation import check_profile_fit as check
 
             check(cases)

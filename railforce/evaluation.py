@@ -260,7 +260,9 @@ def _maxima(run, vehicle) -> tuple[list[WheelsetMaxima], list[str]]:
     # profile contact: the tables cover -W_RANGE .. +W_RANGE of outward displacement; past
     # the outer end the flange holds the wheel (the penetration), past the inner end (a
     # gauge widened, a rail pushed aside) the tread's geometry is only continued linearly
-    profile = getattr(case.contact, "model", "conicity") == "profile"
+    from railforce.contact.tables import contact_model
+
+    profile = contact_model(case) == "profile"  # the tables' range (not the climb contact)
     beyond: list[str] = []
     from railforce.contact.tables import W_RANGE as table_range
     for i, name in enumerate(run.wheelsets):
@@ -347,7 +349,9 @@ def contact_input_warnings(case) -> list[str]:
     profiles = getattr(case.contact, "profiles", None)
     if profiles is None:
         return out
-    if getattr(case.contact, "model", "conicity") != "profile":
+    from railforce.contact.tables import reads_profiles
+
+    if not reads_profiles(case):
         out.append("contact.profiles is given but the contact model is the article's conicity "
                    "model (contact.model: conicity): the profiles change no result here")
     elif profiles.gauge is not None and abs(profiles.gauge - case.track.gauge) > GAUGE_MISMATCH:

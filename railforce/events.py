@@ -36,6 +36,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from railforce.contact.tables import contact_model
+
 SIDES = ("left", "right")
 
 #: the largest lateral deflection of a rail head under the flange the model describes [m]:
@@ -69,7 +71,7 @@ def detect_events(result, nadal_limit: float, climb_length: float = 2.0) -> list
     # wheel that no contact point carries (Q <= 0, not its tread alone), and the climb and
     # overrun predictions of the small-displacement model are not events there, nor its
     # rail_deflection range (the climb contact has its rail heads and any displacement)
-    climb = getattr(result.case.contact, "model", "conicity") == "climb"
+    climb = contact_model(result.case) == "climb"
     events = []
     for i, ws in enumerate(result.wheelsets):
         x_ws = result.x - result.wheelset_lag[i]

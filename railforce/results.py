@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from railforce import __version__, outputs
+from railforce.contact.tables import contact_model
 from railforce.evaluation import CREEP_FRICTION_TOLERANCE  # noqa: F401 (re-exported)
 
 WHEELS = ("L", "R")
@@ -134,7 +135,7 @@ class Histories:
         if case.track.alignment is not None:  # the design geometry under each wheelset
             for name in CURVE_FIELDS:
                 histories[name] = np.asarray(hist[name], float)
-        if getattr(case.contact, "model", "conicity") == "climb":
+        if contact_model(case) == "climb":
             for name in CLIMB_FIELDS:
                 histories[name] = np.asarray(hist[name], float)
         x = np.asarray(hist["s"][:, 0], float)
@@ -303,7 +304,7 @@ class Result(Histories):
                     w.writerow(cols)
                     data = np.column_stack(list(cols.values()))
                     w.writerows(np.char.mod("%.9g", data).tolist())
-            if animation and getattr(self.case.contact, "model", "conicity") == "climb":
+            if animation and contact_model(self.case) == "climb":
                 from railforce.climb.section import write_result_animation
 
                 write_result_animation(self, tmp)
@@ -435,7 +436,7 @@ def _verdict_block(summary: dict, case, block: dict) -> dict:
             "creep_above_friction": bool(creep),
             "assumptions": {"creep_law": case.contact.creep_law,
                             "saturation": case.contact.saturation,
-                            "contact_model": getattr(case.contact, "model", "conicity"),
+                            "contact_model": contact_model(case),
                             "profiles": chosen_profiles(case.contact),
                             "friction_tread": float(case.contact.friction_tread),
                             "friction_flange": float(case.contact.friction_flange),

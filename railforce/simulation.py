@@ -15,7 +15,7 @@ import numpy as np
 
 from railforce.article import equations_vehicle, rail_in_equations
 from railforce.contact.creep import CreepParameters
-from railforce.contact.tables import tables_for_cases
+from railforce.contact.tables import contact_model, reads_profiles, tables_for_cases
 from railforce.errors import CaseError, Problem, SolverError
 from railforce.results import Result
 from railforce.solver import BatchedModel, BatchParameters
@@ -44,7 +44,7 @@ def _vehicle_key(case) -> str:
 
 def _climb(case) -> bool:
     """The case's wheelsets are free vertically and in roll (contact.model: climb)."""
-    return getattr(case.contact, "model", "conicity") == "climb"
+    return contact_model(case) == "climb"
 
 
 def _rail_heads(case) -> tuple[float, float, float]:
@@ -288,7 +288,7 @@ def check_profile_fit(cases) -> None:
     """Raise the case error of :func:`_contact_tables` if the profiles of a case on profile
     contact give no contact table (what ``railforce validate`` checks without simulating; the
     tables are cached, so a later run does not compute them again)."""
-    profile = [c for c in cases if getattr(c.contact, "model", "conicity") == "profile"]
+    profile = [c for c in cases if reads_profiles(c)]
     if profile:
         _contact_tables(profile, flange=False)
 

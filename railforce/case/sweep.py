@@ -980,7 +980,7 @@ def expand_cases(bases: list[tuple[BaseCase, str | None]], points: list[dict[str
                                               sweep_source)
                         found.setdefault(_key(moved), []).append(index)
                     bad = True
-                if not bad and resolved.contact.model == "profile":
+                if not bad and resolved.contact.model in ("profile", "climb"):
                     for values, places in ((pt, where),
                                            (setting, scenario_lines.get(name or "", {}))):
                         for key in values:

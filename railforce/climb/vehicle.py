@@ -42,6 +42,7 @@ import numpy as np
 
 from railforce._jit import jit
 from railforce.climb.model import MAX_POINTS, N_REC, ClimbSetup, prepare, wheel_forces
+from railforce.contact.tables import contact_model
 from railforce.contact.wheel import (
     W_CONTACT_ANGLE,
     W_CREEP_COEFFICIENT,
@@ -312,7 +313,7 @@ def climb_arrays(cases, vehicles) -> ClimbArrays | None:
     from railforce.contact.profile_geometry import contact_table
     from railforce.contact.profiles import resolve_profiles
 
-    climb = [getattr(c.contact, "model", "conicity") == "climb" for c in cases]
+    climb = [contact_model(c) == "climb" for c in cases]
     if not any(climb):
         return None
     if not all(climb):

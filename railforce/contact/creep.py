@@ -310,8 +310,9 @@ def creep_law_summary(contact, radius: float, static_load: float) -> dict:
            "spin_creep": "not modelled", "equation": law.equation}
     out.update(law.summary(contact, radius, static_load))
     from railforce.contact.profiles import chosen_profiles
+    from railforce.contact.tables import contact_model
 
-    out["contact_model"] = getattr(contact, "model", "conicity")
+    out["contact_model"] = contact_model(contact)
     chosen = chosen_profiles(contact)
     if chosen is not None:
         out["profiles"] = {**chosen, "friction_flange": contact.friction_flange}

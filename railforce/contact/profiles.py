@@ -902,7 +902,9 @@ def chosen_profiles(contact: Any) -> dict | None:
     ``contact`` block and the verdict's assumptions): the names per wheel and rail, the
     inclination (a tangent), whether railforce chose them as its gauge's default, and the
     flange contact's creep model (``contact.flange_creep``); None on the conicity model."""
-    if getattr(contact, "model", "conicity") not in ("profile", "climb"):
+    from railforce.contact.tables import reads_profiles
+
+    if not reads_profiles(contact):
         return None
     p = contact.profiles
     return {"wheel": p.wheel, "wheels": dict(p.wheels), "rail": p.rail, "rails": dict(p.rails),

@@ -119,6 +119,18 @@ class ProfileTables:
 #: criteria and events read these tables' flange angle and reach as profile contact does).
 PROFILE_MODELS = ("profile", "climb")
 
+
+def contact_model(obj) -> str:
+    """The contact model of a case (or of its ``contact``): ``conicity``, ``profile`` or
+    ``climb``; an object without one (a case of an old format) is on ``conicity``."""
+    return getattr(getattr(obj, "contact", obj), "model", "conicity")
+
+
+def reads_profiles(obj) -> bool:
+    """Whether a case (or its ``contact``) reads the wheel and rail profiles
+    (:data:`PROFILE_MODELS`)."""
+    return contact_model(obj) in PROFILE_MODELS
+
 #: Kalker's table ends at a/b = 10; beyond it (slender flange ellipses) C11 and C22 are
 #: extended by the power law of the table's last interval, a/b 8 to 10 (an extrapolation,
 #: not Kalker's values; docs/model.md §4.2).
@@ -418,7 +430,7 @@ def tables_for_cases(cases, flange: bool = True) -> ProfileTables | None:
     from railforce.contact.profile_geometry import wheel_on_rail
     from railforce.contact.profiles import resolve_profiles, wheel_dimensions
 
-    if not any(getattr(c.contact, "model", "conicity") in PROFILE_MODELS for c in cases):
+    if not any(reads_profiles(c) for c in cases):
         return None
     wheelsets = None
     tables: list[np.ndarray] = []
@@ -431,7 +443,7 @@ def tables_for_cases(cases, flange: bool = True) -> ProfileTables | None:
             wheelsets = case.vehicle.wheelsets
             index = np.full((len(cases), len(wheelsets), 2), -1, np.int64)
             half = np.zeros((len(cases), len(wheelsets)))
-        if getattr(case.contact, "model", "conicity") not in PROFILE_MODELS:
+        if not reads_profiles(case):
             continue
         ps = resolve_profiles(case)
         r0 = float(case.vehicle.wheel.radius.value)
@@ -501,7 +513,7 @@ def _flange_tables(cases, index, tables, keys_of):
     out: list[np.ndarray] = []
     frictions: list[float] = []
     for n, case in enumerate(cases):
-        if (getattr(case.contact, "model", "conicity") not in PROFILE_MODELS
+        if (not reads_profiles(case)
                 or getattr(case.contact, "flange_creep", "fastsim") != "fastsim"):
             continue
         mu = float(case.contact.friction_flange)
@@ -542,7 +554,7 @@ def flange_angle(case) -> float:
     conicity model; with profile contact the smallest over its wheels of the flange's contact
     angle where it touches the rail (a flatter flange climbs at a lower Y/Q, so the
     smallest is the cautious one)."""
-    if getattr(case.contact, "model", "conicity") not in PROFILE_MODELS:
+    if not reads_profiles(case):
         return float(case.vehicle.wheel.flange_angle.value)
     tables = tables_for_cases([case], flange=False)
     return float(tables.touch[tables.index[0], 1].min())
@@ -553,7 +565,7 @@ def flange_reach(case):
     contact: where its table's flange first touches the rail (the outward displacement
     ``w_fc``) and the depth of its profile's flange tip below the tread datum; None on the
     conicity model (the case's ``track.flange_clearance`` and ``wheel.flange_height``)."""
-    if getattr(case.contact, "model", "conicity") not in PROFILE_MODELS:
+    if not reads_profiles(case):
         return None
     tables = tables_for_cases([case], flange=False)
     facts = tables.touch[tables.index[0]]  # (nws, 2, 3)

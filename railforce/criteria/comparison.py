@@ -98,7 +98,9 @@ def comparison_block(summary: dict, case) -> dict | None:
     by_state = {s: [r["kind"] for r in rows if r["state"] == s]
                 for s in ("satisfied", "violated", "undetermined")}
     st = summary.get("settings") or {}
-    profile = getattr(case.contact, "model", "conicity") == "profile"
+    from railforce.contact.tables import reads_profiles
+
+    profile = reads_profiles(case)
     return {
         "reference": REFERENCE if ref is not None else None,
         "rows": rows,
