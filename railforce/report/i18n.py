@@ -630,6 +630,36 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
               "складова H / tg γ_1 додається до Q цього колеса. Тертя на гребені не моделюється. "
               "Навантаження від коліс Q визначаються з рівноваги кожної колісної пари у "
               "вертикальному напрямку та щодо поздовжньої осі з урахуванням заданого руху."},
+    "m_flange_climb": {
+        "en": "Flange contact, on the climb contact: the flange is a contact region of the "
+              "profiles like the tread, found wherever the wheel's section meets its rail at "
+              "every step, with its own angle, Hertz line load and creep forces (flange "
+              "friction μ = {mu}); the rail head it presses is a mass of {m} on {k} and {c} to "
+              "the ground. The wheelsets are free vertically and in roll, so the wheel loads Q "
+              "are the contact's, and a wheel can rise on its flange to its tip; the criteria "
+              "take the smallest flange contact angle of the case's wheels, {g1}.",
+        "uk": "Контакт гребеня, у моделі вкочування: гребінь — така сама область контакту "
+              "профілів, як і поверхня кочення, що знаходиться на кожному кроці там, де переріз "
+              "колеса зустрічає рейку, зі своїм кутом, лінійним навантаженням Герца і силами "
+              "крипу (тертя гребеня μ = {mu}); головка рейки, на яку він тисне, — маса {m} на "
+              "{k} і {c} до основи. Колісні пари вільні вертикально та за креном, тож "
+              "навантаження коліс Q дає контакт, і колесо може піднятися по гребеню до його "
+              "вершини; критерії беруть найменший кут контакту гребеня коліс випадку, {g1}.",
+    },
+    "m_contact_climb": {
+        "en": "Elastic contact on the wheel and rail profiles at every step (contact.model: "
+              "climb; docs/climb.md section 7): every penetrated region of a wheel's section "
+              "over its rail is a contact point (Hertz's line load, Hunt and Crossley's "
+              "damping, FASTSIM's creep forces with spin); the run follows a wheel up its "
+              "flange and off its rail and stops when it derails. The vehicle file's "
+              "conicities are not used.",
+        "uk": "Пружний контакт за профілями коліс і рейок на кожному кроці (contact.model: "
+              "climb; docs/climb.md, розділ 7): кожна область проникнення перерізу колеса в "
+              "рейку — точка контакту (лінійне навантаження Герца, демпфування Ханта й "
+              "Кросслі, сили крипу FASTSIM зі спіном); розрахунок іде за колесом угору по "
+              "гребеню й з рейки і зупиняється, коли воно сходить. Конусності з файлу екіпажа "
+              "не використовуються.",
+    },
     "m_flange_profile": {
         "en": "Flange contact, from the profiles: once a wheel's outward displacement reaches "
               "the point where its flange touches its rail (from the contact tables, not the "

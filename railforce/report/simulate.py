@@ -26,6 +26,7 @@ import numpy as np
 
 from railforce.case.provenance import status_counts, vehicle_parameters
 from railforce.contact.creep import creep_coefficient_paper
+from railforce.contact.tables import contact_model
 from railforce.criteria.result import STATES, state_of
 from railforce.report import figures
 from railforce.report.article import article_section
@@ -684,10 +685,19 @@ def model_texts(case, summary: dict, lang: Lang) -> dict[str, str]:
     vehicle file's flange angle without friction (docs/model.md §4.2, §5)."""
     t = lang.t
     trk = case.track
-    profile = getattr(case.contact, "model", "conicity") == "profile"
+    from railforce.climb.vehicle import rail_head
+    from railforce.contact.tables import reads_profiles
+
+    profile = reads_profiles(case)
+    climb = contact_model(case) == "climb"
     k = lang.qty(trk.rail_lateral_stiffness * 1e-6, "MN/m", 1)
     c = lang.qty(trk.rail_lateral_damping * 1e-3, "kN s/m", 1)
-    if profile:
+    if climb:
+        angle = (summary.get("settings") or {}).get("flange_angle_deg")
+        flange = t("m_flange_climb", k=k, c=c, m=lang.qty(rail_head(trk)[0], "kg", 0),
+                   g1=lang.qty(angle, "deg", 1) if angle is not None else "–",
+                   mu=lang.num(case.contact.friction_flange, 2))
+    elif profile:
         angle = (summary.get("settings") or {}).get("flange_angle_deg")
         flange = t("m_flange_profile", k=k, c=c,
                    g1=lang.qty(angle, "deg", 1) if angle is not None else "–",
@@ -702,8 +712,9 @@ def model_texts(case, summary: dict, lang: Lang) -> dict[str, str]:
         block = summary.get("contact") or {}
         fastsim = (block.get("profiles") or {}).get("flange_creep") == "fastsim"
         keep = [item for i, item in enumerate(items)
-                if not (i == 0 and trk.alignment is not None) and not (i == 5 and profile)]
-        if profile and fastsim:
+                if not (i == 0 and trk.alignment is not None) and not (i == 5 and profile)
+                and not (i in (3, 6) and climb)]  # the climb contact: tread spin, climb, lift
+        if profile and fastsim and not climb:
             keep = [t("m_not_spin_tread") if item == items[3] else item for item in keep]
         not_covered = "; ".join(keep)
         not_covered = not_covered[:1].upper() + not_covered[1:]
@@ -1193,8 +1204,9 @@ def profile_contact_section(case, lang: Lang) -> dict | None:
     from those profiles only (railforce.contact.profile_geometry; no simulation is re-run)."""
     from railforce.contact.profile_geometry import figure_sides
     from railforce.contact.profiles import resolve_profiles
+    from railforce.contact.tables import reads_profiles
 
-    if getattr(case.contact, "model", "conicity") != "profile":
+    if not reads_profiles(case):
         return None
     ps = resolve_profiles(case)
     if ps is None:
@@ -1632,9 +1644,10 @@ def build_context(folder: str | Path, lang: Lang, *, command: str, report_date,
         "dof": t("m_dof", n=len(result.coordinate_names),
                  names=", ".join(result.coordinate_names)),
         "eq": t("m_eq"),
-        "contact": (t("m_contact_profile") if getattr(case.contact, "model", "conicity")
-                    == "profile" else t("m_contact", n2=L.num(wheel.tread_conicity.value, 3),
-                                        n1=L.num(wheel.flange_conicity.value, 3)))
+        "contact": ({"profile": t("m_contact_profile"), "climb": t("m_contact_climb")}.get(
+                        contact_model(case))
+                    or t("m_contact", n2=L.num(wheel.tread_conicity.value, 3),
+                         n1=L.num(wheel.flange_conicity.value, 3)))
         + " " + creep["forces"],
         "creep_law": creep["law"],
         "saturation": creep["saturation"],
