@@ -1296,7 +1296,7 @@ def key_instant_section(case, summary: dict, result, lang: Lang) -> dict | None:
     stored histories put them (outward displacement, the flange's penetration pressing the
     rail aside past its touch), with the forces at that instant. Read from the result files;
     the geometry is the case's profiles (railforce.contact.profile_geometry)."""
-    if getattr(case.contact, "model", "conicity") != "profile":
+    if contact_model(case) != "profile":
         return None
     h = result.histories
     if not all(k in h for k in ("y_q", "outward", "directing_force", "wheel_load",
@@ -1369,7 +1369,7 @@ def climb_section(case, summary: dict, result, lang: Lang,
     end), placed by the stored coordinates relative to the rails, with the stored lift,
     contact angle, Y, Q and Y/Q written on each (railforce.climb.section.WheelOnRail, the
     drawing of the animation beside the result files; named when ``folder`` holds it)."""
-    if getattr(case.contact, "model", "conicity") != "climb":
+    if contact_model(case) != "climb":
         return None
     h = result.histories
     names = list(result.wheelsets)
