@@ -375,6 +375,10 @@ def to_summary(result: Result) -> dict:
     }
     if ev.curves is not None:  # curved track only (docs/outputs.md, "curves")
         summary["curves"] = copy.deepcopy([dict(c) for c in ev.curves])
+    if contact_model(case) == "climb":  # docs/outputs.md, "climb"
+        from railforce.climb.vehicle import climb_summary
+
+        summary["climb"] = climb_summary(result)
     if ev.verdict is not None:
         summary.update(ev.verdict.to_dict())
         # the flange-climb criteria side by side (docs/outputs.md, "criteria_comparison")

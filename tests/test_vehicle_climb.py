@@ -314,3 +314,43 @@ def test_simulate_ends_with_the_derailed_event(monkeypatch, tmp_path):
     assert first["mode"] == "flange climb"
     # a wheel the simulation saw derail decides its criteria as a lifted wheel does (Y/Q inf)
     assert summary["verdict"]["status"] == "violated"
+
+
+def test_climb_summary_of_a_derailed_wheel():
+    """summary.json's climb block, on histories made by hand: ws1's right wheel loads its
+    flange at 50-70 deg from t = 0.2 s, unloads at 0.3 s, loads it again from 0.5 s and
+    derails at 0.75 s (between outputs) while its lift rises to 20 mm; the climb is the last
+    stretch, 0.5 s to the derailment: 0.25 s, 5 m at 20 m/s, at the angle of attack the
+    wheelset's yaw gives the right wheel (-psi: 4 mrad)."""
+    from types import SimpleNamespace
+
+    from railforce.climb.vehicle import climb_summary
+
+    t = np.arange(0.0, 0.71, 0.05)                  # 15 outputs, the last at 0.70 s
+    n = t.size
+    angle = np.full((n, 1, 2), np.radians(3.0))
+    lift = np.zeros((n, 1, 2))
+    on1 = (t >= 0.2) & (t < 0.3)
+    on2 = t >= 0.5
+    angle[on1, 0, 1] = np.radians(50.0)
+    angle[on2, 0, 1] = np.radians(70.0)
+    lift[on2, 0, 1] = np.linspace(0.002, 0.020, on2.sum())
+    run = SimpleNamespace(
+        t=t, x=20.0 * t, wheelsets=["ws1"], wheelset_lag=np.zeros(1),
+        histories={"lift": lift, "contact_angle": angle, "rail_shift": np.zeros((n, 1, 2)),
+                   "yaw": np.full((n, 1), -0.004)},
+        solver={"derailed": {"t_s": 0.75, "x_m": 15.0, "wheelset": "ws1", "wheel": "right",
+                             "mode": "flange climb"}})
+    s = climb_summary(run)
+    right = s["wheelsets"][0]["wheels"]["right"]
+    left = s["wheelsets"][0]["wheels"]["left"]
+    assert right["derailed"] and right["derailed_mode"] == "flange climb"
+    assert not left["derailed"] and left["climb"] is None
+    c = right["climb"]
+    assert c["from_t_s"] == pytest.approx(0.5) and c["from_x_m"] == pytest.approx(10.0)
+    assert c["to_t_s"] == pytest.approx(0.75) and c["to"] == "derailed"
+    assert c["duration_s"] == pytest.approx(0.25) and c["distance_m"] == pytest.approx(5.0)
+    assert c["lift_at_end_m"] == pytest.approx(0.020)
+    assert c["aoa_mean_mrad"] == pytest.approx(4.0)
+    assert right["contact_angle_max_deg"] == pytest.approx(70.0)
+    assert right["lift_max_m"] == pytest.approx(0.020)

@@ -61,7 +61,8 @@ from railforce.contact.wheel import (
     WHEEL_FIELDS,
 )
 
-__all__ = ["ClimbArrays", "climb_arrays", "rail_head", "static_position", "wheelset_climb",
+__all__ = ["ClimbArrays", "climb_arrays", "climb_summary", "rail_head", "static_position",
+           "wheelset_climb",
            "N_META", "N_PRM", "RAIL_HEAD_MASS"]
 
 #: rows of ClimbArrays.meta (each per side): the silhouette's first lateral, the rail grid's
@@ -121,11 +122,13 @@ def wheelset_climb(W, R, meta, sizes, hz, prm, y, z, phi, psi, yd, zd, phid, psi
     (positive: derailed), ``fy_side`` (2,) each wheel's lateral contact force F_y (on the
     wheel, +y; its rail head carries -F_y). With ``full`` the per-wheel outputs go to
     ``out[row]``.
-    The creepages take the wheelset's velocities in space relative to the rail head's
-    material (the irregularity is the rails' stationary shape; the rail head's deflection
-    moves its material at ``rshd``); the rails' apparent velocities ``vel`` enter the normal
-    damping's rate of approach, and their slope ``vel / v`` the contact points' lead
-    (:func:`railforce.climb.model.wheel_forces`)."""
+    The creepages take the wheelset's velocities in space (the irregularity is the rails'
+    stationary shape; the rail head's own lateral velocity ``rshd`` is left out of them: it
+    would tie the head's small mass to its wheel through the creep damping f22 / v, a mode of
+    ~2e4 1/s at 8 m/s that sets the integrator's step, for a creepage ``rshd / v`` that is a
+    small share of the wheel's); the rails' apparent velocities ``vel`` and the heads'
+    ``rshd`` enter the normal damping's rate of approach, and the irregularity's slope
+    ``vel / v`` the contact points' lead (:func:`railforce.climb.model.wheel_forces`)."""
     fy_t = 0.0
     fz_t = 0.0
     mx_t = 0.0
@@ -137,7 +140,7 @@ def wheelset_climb(W, R, meta, sizes, hz, prm, y, z, phi, psi, yd, zd, phid, psi
         fy, fz, mx, my, mz, en = wheel_forces(
             W, meta[_M_W0], meta[_M_HW, 0], sizes[0], R, meta[_M_U0], meta[_M_HU, 0],
             sizes[1], meta[_M_DATUM], meta[_M_R], hz, prm, side, psi, psi - vel[side] / prm[3],
-            yr, zr, phi, om, yd - sgn * rshd[side], zd, phid, psid, vel[side], vel[2 + side],
+            yr, zr, phi, om, yd, zd, phid, psid, vel[side] + sgn * rshd[side], vel[2 + side],
             gbuf, rec[side])
         fy_side[side] = fy
         fy_t += fy
@@ -372,3 +375,59 @@ def climb_arrays(cases, vehicles) -> ClimbArrays | None:
                               params[i][3] / r_s[i, a], full=True)
             fy0[i, a] = out[W_LATERAL]
     return arr
+
+
+def climb_summary(result) -> dict:
+    """summary.json's ``climb`` block of a run on ``contact.model: climb`` (docs/outputs.md):
+    per wheelset and wheel the largest lift, contact angle and rail-head deflection, and the
+    wheel's flange climb: the last stretch over which its flange carried load at a contact
+    angle of at least 45 degrees (the angle ``railforce climb`` takes as a climb's start),
+    from where it began to where it ended (the derailment, when this wheel derailed), its
+    duration and track distance, the lift at its end and the angle of attack over it (the
+    wheelset's yaw relative to the track, positive when the wheel steers toward its rail).
+    The whole run counts, the run-in included (a climb is not a statistic)."""
+    h = result.histories
+    derailed = (getattr(result, "solver", None) or {}).get("derailed") or {}
+    limit = math.radians(45.0)
+    out = {"flange_angle_deg": 45.0, "wheelsets": []}
+    for i, ws in enumerate(result.wheelsets):
+        x_ws = result.x - result.wheelset_lag[i]
+        wheels = {}
+        for j, side in enumerate(("left", "right")):
+            lift = h["lift"][:, i, j]
+            angle = h["contact_angle"][:, i, j]
+            shift = h["rail_shift"][:, i, j]
+            sgn = 1.0 if j == 0 else -1.0
+            aoa = sgn * h["yaw"][:, i]  # toward this wheel's rail
+
+            def peak(a, scale=1.0):
+                return float(np.nanmax(a)) * scale if np.isfinite(a).any() else None
+
+            here = derailed.get("wheelset") == ws and derailed.get("wheel") == side
+            on = np.nan_to_num(angle, nan=-1.0) >= limit
+            entry = {"lift_max_m": peak(lift), "lift_min_m": (
+                         float(np.nanmin(lift)) if np.isfinite(lift).any() else None),
+                     "contact_angle_max_deg": peak(angle, 180.0 / math.pi),
+                     "rail_shift_max_m": peak(shift), "derailed": bool(here),
+                     "derailed_mode": derailed.get("mode") if here else None, "climb": None}
+            if on.any():
+                b = int(np.flatnonzero(on)[-1]) + 1  # the last stretch: [a, b)
+                a = b - 1
+                while a > 0 and on[a - 1]:
+                    a -= 1
+                t_end = float(derailed["t_s"]) if here else float(result.t[b - 1])
+                x_end = float(derailed["x_m"]) if here else float(x_ws[b - 1])
+                entry["climb"] = {
+                    "from_t_s": float(result.t[a]), "from_x_m": float(x_ws[a]),
+                    "to_t_s": t_end, "to_x_m": x_end,
+                    "duration_s": t_end - float(result.t[a]),
+                    "distance_m": x_end - float(x_ws[a]),
+                    "to": "derailed" if here else (
+                        "run end" if b == result.t.size else "flange unloaded"),
+                    "lift_at_end_m": float(lift[b - 1]),
+                    "aoa_at_start_mrad": float(aoa[a]) * 1e3,
+                    "aoa_mean_mrad": float(np.mean(aoa[a:b])) * 1e3,
+                    "aoa_max_mrad": float(np.max(aoa[a:b])) * 1e3}
+            wheels[side] = entry
+        out["wheelsets"].append({"wheelset": ws, "wheels": wheels})
+    return out
