@@ -142,9 +142,9 @@ def saturation_slope(force, normal, friction, mode):
     eps = 0.25 * math.pi * u  # Polach
     if eps < 1e-4:
         return 1.0 - (2.0 / 3.0) * eps * eps, -(4.0 / 3.0) * eps * eps
-    s = (eps / (1.0 + eps * eps) + math.atan(eps)) / (2.0 * eps)
-    d = 1.0 + eps * eps
-    return s, 1.0 / (d * d) - s
+    inv_d = 1.0 / (1.0 + eps * eps)  # one division for both terms
+    s = (eps * inv_d + math.atan(eps)) / (2.0 * eps)
+    return s, inv_d * inv_d - s
 
 
 @jit
@@ -155,11 +155,31 @@ def creep_forces_slope(tread_load, lateral_creepage, longitudinal_creepage, c_x,
 
     ``F = F_lin s(u)`` with ``F_lin ~ Q^p`` and ``u = |F_lin| / (mu Q) ~ Q^(p-1)``, so
     ``dF/dQ = (F_lin / Q) (p s + (p - 1) u s'(u))``; 0 for a wheel without load."""
+    return creep_forces_unit(tread_load, lateral_creepage, longitudinal_creepage, c_x, c_y,
+                             creep_unit(lateral_creepage, longitudinal_creepage, c_x, c_y),
+                             exponent, sat_mode, friction)
+
+
+@jit
+def creep_unit(lateral_creepage, longitudinal_creepage, c_x, c_y):
+    """``|(c_x xi_x, c_y xi_y)|``: the linear creep force's magnitude per ``Q^p``, which
+    does not depend on the load (computed once per wheel in the load loop of
+    :func:`wheelset_contact`)."""
+    a = c_x * longitudinal_creepage
+    b = c_y * lateral_creepage
+    return math.sqrt(a * a + b * b)
+
+
+@jit
+def creep_forces_unit(tread_load, lateral_creepage, longitudinal_creepage, c_x, c_y, unit,
+                      exponent, sat_mode, friction):
+    """:func:`creep_forces_slope` with the load-independent ``unit`` of :func:`creep_unit`
+    given: ``|F_lin| = Q^p unit``."""
     load = load_power(tread_load, exponent)
     k_y = c_y * load
     fy = -k_y * lateral_creepage
     fx = c_x * load * longitudinal_creepage
-    sat, usat = saturation_slope(math.sqrt(fx * fx + fy * fy), tread_load, friction, sat_mode)
+    sat, usat = saturation_slope(load * unit, tread_load, friction, sat_mode)
     if tread_load > 0.0:
         gain = (exponent * sat + (exponent - 1.0) * usat) / tread_load
     else:
@@ -312,14 +332,16 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
     inv_arm = 1.0 / arm
     lever = r0 * inv_arm  # d(Q_R - Q_L) / d sum(Y)
     creepage = slip_y / speed
+    unit_l = creep_unit(creepage, xi_l, cx_l, cy_l)  # |F_lin| / Q^p, fixed in the loop
+    unit_r = creep_unit(creepage, xi_r, cx_r, cy_r)
     for _ in range(load_passes):
         q_diff = (roll_load - r0 * s_y + shift) * inv_arm
         qt_l = q0_l + 0.5 * (q_sum + q_diff) - vfl_l  # tread loads (the flange carries its
         qt_r = q0_r + 0.5 * (q_sum - q_diff) - vfl_r  # share)
-        fy_l, fx_l, k_l, dfy_l, _ = creep_forces_slope(
-            qt_l, creepage, xi_l, cx_l, cy_l, exponent, sat_mode, friction)  # Eq. (6), (7)
-        fy_r, fx_r, k_r, dfy_r, _ = creep_forces_slope(
-            qt_r, creepage, xi_r, cx_r, cy_r, exponent, sat_mode, friction)
+        fy_l, fx_l, k_l, dfy_l, _ = creep_forces_unit(
+            qt_l, creepage, xi_l, cx_l, cy_l, unit_l, exponent, sat_mode, friction)  # (6), (7)
+        fy_r, fx_r, k_r, dfy_r, _ = creep_forces_unit(
+            qt_r, creepage, xi_r, cx_r, cy_r, unit_r, exponent, sat_mode, friction)
         # lateral force of the rail on the wheel (the flange's friction: 0 in the conicity
         # model)
         y_l = fy_l - max(qt_l, 0.0) * sl_l - h_l + ft_l * cosf_l
