@@ -308,9 +308,9 @@ def curve_frames(c, t, P, tbig, fcurve, dsg, wsd, pos):
 def _first_guess(wm, t):
     """The first guess of a wheelset's sum(Y) at time ``t`` from its last two evaluations
     ``wm = [t0, S0, t1, S1]`` (:func:`scratch`): the line through them, not further out than
-    four times their distance in time, else ``S1`` (nan before the first evaluation)."""
+    ten times their distance in time, else ``S1`` (nan before the first evaluation)."""
     t0, s0, t1, s1 = wm[0], wm[1], wm[2], wm[3]
-    if abs(t - t1) <= 4.0 * abs(t1 - t0):
+    if abs(t - t1) <= 10.0 * abs(t1 - t0):
         return s1 + (s1 - s0) * ((t - t1) / (t1 - t0))
     return s1
 
