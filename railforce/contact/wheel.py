@@ -263,7 +263,7 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
     residual has changed sign, a step that leaves the bracket or does not halve it is
     replaced by bisection [4]. It stops when the residual is at most ``load_tol`` times the
     static axle load, after at most ``load_passes`` evaluations: 3.16 on the benchmark's case
-    on average from 0, where the secant method took four, 2.23 from the extrapolated guess
+    on average from 0, where the secant method took four, 2.12 from the extrapolated guess
     (docs/performance.md, sections 5.2, 5.3). The answer depends on the guess by at most the
     tolerance.
 
