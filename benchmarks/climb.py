@@ -96,6 +96,11 @@ def main(argv=None):
         rhs(*k, x, 0.0, gbuf, rec, dx)
     out["c_rhs_from_python_us"] = 1e6 * (time.perf_counter() - t0) / n
 
+    # (d) the vehicle (contact.model: climb, docs/climb.md 7) against the table model, in the
+    # same run: one compiled right-hand side of the paper's car (4 wheelsets) at rest, and the
+    # paper's case with profiles (sinusoid 6 mm, 30 m/s) over 2 s
+    out["d_vehicle"] = vehicle_cost()
+
     a, b = out["a_compiled_loop"], out["b_solve_ivp"]
     print(f"(a) compiled RK4 loop: {a['wall_s']:.3f} s for {a['simulated_s']:.3f} s simulated "
           f"(RTF {a['rtf']:.2f}), {a['us_per_rhs']:.1f} us per rhs, Y/Q at climb "
@@ -104,8 +109,54 @@ def main(argv=None):
           f"{b['simulated_s']:.2f} s ({b['rhs_calls']} calls), extrapolated "
           f"{b['extrapolated_wall_s']:.1f} s: {b['ratio_to_compiled']:.1f} x the compiled loop")
     print(f"(c) one rhs called from Python: {out['c_rhs_from_python_us']:.1f} us")
+    d = out["d_vehicle"]
+    print(f"(d) the vehicle, one rhs (batch_eval from Python): table model "
+          f"{d['profile']['us_per_rhs']:.1f} us, climb {d['climb']['us_per_rhs']:.1f} us "
+          f"({d['rhs_ratio']:.0f} x); the paper's case over {d['simulated_s']:.0f} s: "
+          f"{d['profile']['run_wall_s']:.2f} s against {d['climb']['run_wall_s']:.1f} s "
+          f"({d['run_ratio']:.0f} x; {d['profile']['steps']} against {d['climb']['steps']} "
+          f"steps)")
     if args.json:
         args.json.write_text(json.dumps(out, indent=2))
+
+
+def vehicle_cost(simulated: float = 2.0) -> dict:
+    """(d): the paper's car on the table model (contact.model: profile) and on the climb
+    contact, samples/dpkr2-profiles.yaml with the paper's 6 mm sinusoid at 30 m/s."""
+    import yaml
+
+    from railforce.case import resolve_case
+    from railforce.simulation import build_model, simulate
+    from railforce.solver.model import _NO_OUTS
+    from railforce.solver.rhs import batch_eval
+
+    samples = ROOT / "samples"
+    res = {"simulated_s": simulated}
+    for model in ("profile", "climb"):
+        raw = yaml.safe_load((samples / "dpkr2-profiles.yaml").read_text())
+        raw["contact"]["model"] = model
+        raw["distance"] = f"{30.0 * simulated} m"
+        raw["track"]["irregularities"] = [{
+            "type": "sinusoid", "plane": "lateral", "rail": "both", "amplitude": "6 mm",
+            "wavelength": "15 m", "phase": "0 deg", "start": "5 m", "fade_in": "10 m"}]
+        raw["output"] = {"histories": False}
+        case = resolve_case(raw, base_dir=samples)
+        m = build_model([case])
+        X = np.zeros((1, 2 * m.nf))
+        dX = np.empty_like(X)
+        P, idx = m.packed, np.arange(1)
+        batch_eval(0.0, X, P, 0, dX, _NO_OUTS, idx)
+        n = 200 if model == "climb" else 20000
+        t0 = time.perf_counter()
+        for _ in range(n):
+            batch_eval(0.0, X, P, 0, dX, _NO_OUTS, idx)
+        us = 1e6 * (time.perf_counter() - t0) / n
+        simulate(case)  # compiled or loaded
+        wall, _, run = best_of(lambda c=case: simulate(c), 1 if model == "climb" else 3)
+        res[model] = {"us_per_rhs": us, "run_wall_s": wall, "steps": run.solver.get("steps")}
+    res["rhs_ratio"] = res["climb"]["us_per_rhs"] / res["profile"]["us_per_rhs"]
+    res["run_ratio"] = res["climb"]["run_wall_s"] / res["profile"]["run_wall_s"]
+    return res
 
 
 if __name__ == "__main__":
