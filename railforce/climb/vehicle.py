@@ -67,18 +67,18 @@ __all__ = ["ClimbArrays", "climb_arrays", "climb_summary", "rail_head", "static_
 
 #: rows of ClimbArrays.meta (each per side): the silhouette's first lateral, the rail grid's
 #: first u, the tread datum's u, the nominal radius, the two grid steps, the flange tip's
-#: silhouette lateral and height, the rail's crown height
-(_M_W0, _M_U0, _M_DATUM, _M_R, _M_HW, _M_HU, _M_TIPY, _M_TIPB, _M_CROWN) = range(9)
-N_META = 9
+#: silhouette lateral and height, the rail's crown height; the rail's gauge point (its u
+#: where the head's gauge side is GAUGE_DEPTH below the crown), the silhouette's field-side
+#: edge (lateral and height)
+(_M_W0, _M_U0, _M_DATUM, _M_R, _M_HW, _M_HU, _M_TIPY, _M_TIPB, _M_CROWN, _M_UG, _M_EDGEY,
+ _M_EDGEB) = range(12)
+N_META = 12
+#: the depth below the rail's crown at which the gauge is measured [m] (EN 13848-1: 14 mm)
+GAUGE_DEPTH = 0.014
 #: the length of a case's parameter row (railforce.climb.model._params)
 N_PRM = 17
 #: a contact region counts as the flange's above this contact angle [rad] (as railforce climb)
 FLANGE_ANGLE = ClimbSetup().flange_angle
-#: a wheel this far below the height at which its rail carried it in the static state [m] has
-#: dropped off its rail (wheel drop: the rail head is no longer under its tread; riding on its
-#: outer chamfer, a 1520 mm or S1002 wheel sits at most ~5 mm lower, and Hertz's approach is
-#: below 0.3 mm): the run ends derailed, as at a flange tip above the crown
-DROP_DEPTH = 0.010
 
 
 @dataclass
@@ -153,11 +153,13 @@ def wheelset_climb(W, R, meta, sizes, hz, prm, y, z, phi, psi, yd, zd, phid, psi
         ps0 = sgn * phi0
         lift = ((zr + datum * math.sin(ps) - r0 * math.cos(ps))
                 - (z0 + datum * math.sin(ps0) - r0 * math.cos(ps0)))
-        # derailed: the flange tip above the rail's crown (flange climb), or the wheel fallen
-        # DROP_DEPTH below where its rail carried it (wheel drop: no rail under its tread)
+        # derailed: the flange tip above the rail's crown (flange climb), or the wheel's
+        # field-side edge inside its rail's gauge point (wheel drop: no rail under the wheel)
+        u_edge = ((meta[_M_EDGEY, side] + datum) * math.cos(ps) + sgn * yr
+                  - meta[_M_EDGEB, side] * math.sin(ps))
         margin[side] = max((datum + meta[_M_TIPY, side]) * math.sin(ps)
                            + meta[_M_TIPB, side] * math.cos(ps) + zr - meta[_M_CROWN, side],
-                           -lift - DROP_DEPTH)
+                           meta[_M_UG, side] - u_edge)
         if full:
             creep_lat = 0.0
             creep_lon = 0.0
@@ -295,6 +297,13 @@ def _pair_arrays(prepared):
     meta[_M_TIPY] = prepared.tip[:, 0]
     meta[_M_TIPB] = prepared.tip[:, 1]
     meta[_M_CROWN] = prepared.crown
+    for k in range(2):
+        z = prepared.rail[k, 0, :prepared.nu[k]]
+        high = np.flatnonzero(z >= prepared.crown[k] - GAUGE_DEPTH)
+        meta[_M_UG, k] = prepared.u0[k] + high[0] * prepared.hu
+        last = prepared.nw[k] - 1
+        meta[_M_EDGEY, k] = prepared.w0[k] + last * prepared.hw
+        meta[_M_EDGEB, k] = prepared.wheel[k, 0, last]
     sizes = np.array([prepared.nw, prepared.nu], np.int64)
     return prepared.wheel, prepared.rail, meta, sizes, prepared.hertz
 
