@@ -189,7 +189,7 @@ def _derailed(cases, t, X, P, sc, stats, k, tmp):
     above its rail's crown at ``t``, -1 if none; the wheelset, the side and the output index
     ``k`` being integrated toward go to ``stats[8:11]``. (Through _group_rhs, one case at a
     time: no other inlined copy of the kernel.)"""
-    margin = sc[16]
+    margin = sc[15]
     for g in range(cases.size):
         if P.wsp[cases[g], 0, _CSET] < 0.0:
             continue

@@ -94,7 +94,7 @@ Packed = namedtuple(
     "nf nws af_ptr af_col af_val ap_ptr ap_col ap_val minv wsp cp ws_y ws_psi "
     "sin_ptr sin_ch sin smp_s0 smp_ds smp_val smp_curv ffk ffc root_width ramp "
     "load_tol load_passes nb bodies bidx dsg_ds dsg_val dsg_curv tab ftab "
-    "clw clr clm cln clh",
+    "clf cli",
 )
 # A namedtuple of arrays is passed by value, member by member: every field costs on every call
 # of case_eval (23 more fields cost 0.8 us of a 3 us right-hand side), so the curved track adds
@@ -245,9 +245,11 @@ def pack(model, load_tolerance: float, load_passes: int) -> Packed:
         per_vehicle(model.ff_k, 2), per_vehicle(model.ff_c, 2), ROOT_WIDTH, DAMPING_RAMP,
         float(load_tolerance), int(load_passes), nb, bodies, np.ascontiguousarray(idx),
         dsg_ds, dsg_val, dsg_curv, tab, ftab,
-        np.ascontiguousarray(clw, float), np.ascontiguousarray(clr, float),
-        np.ascontiguousarray(clm, float), np.ascontiguousarray(cln, np.int64),
-        np.ascontiguousarray(clh, float),
+        # the climb contact's arrays in two fields (railforce.climb.vehicle.ClimbArrays, each
+        # pair's rows read back by climb_pair): every field of Packed costs on every call
+        np.concatenate([np.ravel(a).astype(float) for a in (clw, clr, clm, clh)]),
+        np.concatenate([[clw.shape[0], clw.shape[3], clr.shape[3], clh.shape[2]],
+                        np.ravel(cln)]).astype(np.int64),
     )
 
 
@@ -271,8 +273,8 @@ def scratch(P):
             # the climb contact: the gap on a rail's grid, each wheel's contact regions, each
             # wheel's flange tip height above its rail's crown (the derailed test), and the
             # rail heads' displacements, rates and the wheels' lateral contact forces
-            np.empty(P.clr.shape[3]), np.zeros((2, MAX_POINTS, N_REC)), np.zeros((nws, 2)),
-            np.zeros((3, 2)))
+            # (one array, read back by climb_buffers: every field costs on every call)
+            np.zeros(P.cli[2] + 2 * MAX_POINTS * N_REC + 6), np.zeros((nws, 2)))
 
 
 @jit_leaf
@@ -376,6 +378,33 @@ def _remember(wm, t, s):
 
 
 @jit_leaf
+def climb_pair(clf, cli, cs):
+    """The climb contact's arrays of wheel-rail pair ``cs`` from Packed's ``clf``/``cli``:
+    wheel (2, 6, nw), rail (2, 3, nu), meta (N_META, 2), sizes (2, 2), hertz (7, nh), as in
+    :class:`railforce.climb.vehicle.ClimbArrays` (views of Packed's arrays, which its caller
+    keeps alive: no array is created)."""
+    k, nw, nu, nh = cli[0], cli[1], cli[2], cli[3]
+    o_r = k * 12 * nw
+    o_m = o_r + k * 6 * nu
+    o_h = o_m + k * 2 * N_META
+    return (clf[cs * 12 * nw:(cs + 1) * 12 * nw].reshape((2, 6, nw)),
+            clf[o_r + cs * 6 * nu:o_r + (cs + 1) * 6 * nu].reshape((2, 3, nu)),
+            clf[o_m + cs * 2 * N_META:o_m + (cs + 1) * 2 * N_META].reshape((N_META, 2)),
+            cli[4 + cs * 4:8 + cs * 4].reshape((2, 2)),
+            clf[o_h + cs * 7 * nh:o_h + (cs + 1) * 7 * nh].reshape((7, nh)))
+
+
+@jit_leaf
+def climb_buffers(cbuf, nu):
+    """The climb contact's scratch in ``cbuf``: the gap on a rail's grid (nu), each wheel's
+    contact regions (2, MAX_POINTS, N_REC), and the rail heads' displacements, rates and the
+    wheels' lateral contact forces (3, 2)."""
+    n_rec = 2 * MAX_POINTS * N_REC
+    return (cbuf[:nu], cbuf[nu:nu + n_rec].reshape((2, MAX_POINTS, N_REC)),
+            cbuf[nu + n_rec:nu + n_rec + 6].reshape((3, 2)))
+
+
+@jit_leaf
 def case_eval(c, t, x, P, sc, full):
     """Accelerations of case ``c`` at time ``t`` [s] for its state ``x`` (2 nf,).
 
@@ -386,8 +415,8 @@ def case_eval(c, t, x, P, sc, full):
     force (stiffness part, total), sum(Y) and the track position of each wheelset.
     """
     nf, nws = P.nf, P.nws
-    eta, vel, acc, big, fpres, qdd, wout, wsout, tbig, fcurve, dsg, wsd, pos, warm, cgap, \
-        crec, margin, crail = sc
+    eta, vel, acc, big, fpres, qdd, wout, wsout, tbig, fcurve, dsg, wsd, pos, warm, cbuf, \
+        margin = sc
     npres = P.ap_ptr.size - 1  # 2 nws, or 0 with free wheelsets (contact.model: climb)
     iv = c if P.af_val.shape[0] > 1 else 0
     v = P.cp[c, _V]
@@ -480,12 +509,14 @@ def case_eval(c, t, x, P, sc, full):
             irl, irr = int(wp[_IRL]), int(wp[_IRR])
             # the wheelset's yaw rate in space: its own, and the curve's frame (v kappa)
             psid = x[nf + ipsi] + (v * wsd[0, i] if curved else 0.0)
+            c_w, c_r, c_m, c_n, c_h = climb_pair(P.clf, P.cli, cs)
+            cgap, crec, crail = climb_buffers(cbuf, P.cli[2])
             crail[0, 0] = x[irl]
             crail[0, 1] = x[irr]
             crail[1, 0] = x[nf + irl]
             crail[1, 1] = x[nf + irr]
             f_y, f_z, m_x, m_z = wheelset_climb(
-                P.clw[cs], P.clr[cs], P.clm[cs], P.cln[cs], P.clh[cs], cp[_CLP:], x[iy],
+                c_w, c_r, c_m, c_n, c_h, cp[_CLP:], x[iy],
                 wp[_Z0] + x[iz], wp[_PHI0] + x[iph], x[ipsi], x[nf + iy], x[nf + iz],
                 x[nf + iph], psid, v / wp[_RS], eta[i], vel[i], crail[0], crail[1], cgap,
                 crec, wp[_Z0], wp[_PHI0], wout, i, full, margin[i], crail[2])
