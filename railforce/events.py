@@ -137,5 +137,8 @@ def validity_note(events: list[dict]) -> str | None:
     if not events:
         return None
     first = events[0]
+    if first["kind"] == "derailed":  # contact.model: climb followed the wheel off its rail
+        return (f"The simulation followed the wheel to its derailment: {first['message']}. "
+                "Nothing after that point is computed.")
     return (f"The small-displacement model is not valid beyond the first event: "
             f"{first['message']}. Results after that point do not describe what happened.")

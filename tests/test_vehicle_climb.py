@@ -354,3 +354,17 @@ def test_climb_summary_of_a_derailed_wheel():
     assert c["aoa_mean_mrad"] == pytest.approx(4.0)
     assert right["contact_angle_max_deg"] == pytest.approx(70.0)
     assert right["lift_max_m"] == pytest.approx(0.020)
+
+
+def test_validity_note_of_a_derailment():
+    """A run the climb contact followed to its derailment is not 'outside the small-
+    displacement model': the note says the simulation followed the wheel there."""
+    from railforce.events import validity_note
+
+    ev = {"kind": "derailed", "message": "derailed (wheel drop: the wheel fell off its rail) "
+          "at x = 38.24 m"}
+    note = validity_note([ev])
+    assert note.startswith("The simulation followed the wheel to its derailment")
+    assert "small-displacement" not in note
+    lift = {"kind": "wheel_lift", "message": "wheel lift"}
+    assert "small-displacement model is not valid" in validity_note([lift])
