@@ -25,7 +25,7 @@ def test_the_cache_folder_is_named_by_a_digest_of_every_compiled_source():
     digest = hashlib.sha256()
     for name in ("_jit.py", "contact/wheel.py", "contact/creep.py", "track/compiled.py",
                  "solver/rhs.py", "solver/kernel.py", "solver/integrators.py",
-                 "climb/model.py", "contact/fastsim.py"):
+                 "climb/model.py", "contact/fastsim.py", "climb/vehicle.py"):
         digest.update((ROOT / name).read_bytes())
     assert _jit.CACHE_DIR.endswith(f"numba-{digest.hexdigest()[:16]}")
     import numba
