@@ -39,6 +39,8 @@ DISTANCE = {
     "criteria-safe.yaml": "80 m", "criteria-violation.yaml": "80 m",
     "dpkr2-kalker.yaml": "80 m", "dpkr2-straight.yaml": "80 m",
     "dpkr2-profiles.yaml": "80 m",
+    # the climb contact's wide-gauge pair: as shipped (the spread must reach every wheelset)
+    "dpkr2-spread-worn.yaml": "72 m", "dpkr2-spread-new.yaml": "72 m",
     # the defect spans 34-46 m; the last wheelset must pass it
     "dpkr2-defect-new.yaml": "70 m", "dpkr2-defect-worn.yaml": "70 m",
     "dpkr2-vertical-lateral.yaml": "80 m", "manchester-1435.yaml": "80 m",

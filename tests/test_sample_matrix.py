@@ -56,8 +56,10 @@ CURVE_DISTANCE = {
     "curves/dpkr2-s-curve.yaml": "130 m",     # the left curve, 90-210 m (both as shipped: slow)
     "curves/manchester-1200m.yaml": "160 m",  # at 130 m; 21.56 m from ws1 to ws4
 }
-#: 15 s simulated even shortened (8 m/s): -m slow
-SLOW_CASES = {"curves/dpkr2-300m-twist.yaml"}
+#: 15 s simulated even shortened (8 m/s), and the climb contact's samples (6-25 min each,
+#: docs/climb.md 7.7): -m slow
+SLOW_CASES = {"curves/dpkr2-300m-twist.yaml", "dpkr2-spread-worn.yaml",
+              "dpkr2-spread-new.yaml"}
 
 
 @pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.slow) if n in SLOW_CASES
