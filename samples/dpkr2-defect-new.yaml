@@ -9,7 +9,7 @@
 # against the limit 0.943 (Nadal at the profiles' 60 deg flank, mu 0.30);
 # verdict SATISFIED (every criterion passes).
 # Run it:   railforce simulate samples/dpkr2-defect-new.yaml --out out/dpkr2-defect-new
-#           railforce report out/dpkr2-defect-new
+#           railforce report out/dpkr2-defect-new --out out/dpkr2-defect-new.pdf
 title: "DPKr-2 on a 16 mm lateral defect at 30 m/s, new wheels (GOST 10791 on R65 1:20)"
 investigator: "railforce sample"             # who is responsible for this case
 notes: >-                                     # free text, copied into the report

@@ -13,7 +13,7 @@
 # The thin flange touches at 14.6 mm instead of 8.2 mm, so the leading wheelset strikes later
 # and softer and the trailing wheelset of the bogie takes more of the guidance.
 # Run it:   railforce simulate samples/dpkr2-defect-worn.yaml --out out/dpkr2-defect-worn
-#           railforce report out/dpkr2-defect-worn
+#           railforce report out/dpkr2-defect-worn --out out/dpkr2-defect-worn.pdf
 title: "DPKr-2 on a 16 mm lateral defect at 30 m/s, leading wheelset worn (synthetic profile)"
 investigator: "railforce sample"             # who is responsible for this case
 notes: >-                                     # free text, copied into the report

@@ -6,7 +6,7 @@
 # 0.485 at ws1 right against Nadal's 0.943). About 25 minutes (1437 s, 124 690 steps: the
 # wheel on the gauge corner makes the error control reject many steps).
 # Run it:   railforce simulate samples/dpkr2-spread-new.yaml --out out/spread-new
-#           railforce report out/spread-new
+#           railforce report out/spread-new --out out/spread-new.pdf
 title: "DPKr-2 in a 250 m curve at 8 m/s, the inner rail spread 78 mm, all wheels new"
 investigator: "railforce sample"
 notes: >-

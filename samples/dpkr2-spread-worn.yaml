@@ -8,7 +8,7 @@
 # the outer flange in contact at 60.6 deg from 13.96 m, angle of attack 8.8 mrad on average.
 # About 6 minutes (343 s, 28 370 steps).
 # Run it:   railforce simulate samples/dpkr2-spread-worn.yaml --out out/spread-worn
-#           railforce report out/spread-worn
+#           railforce report out/spread-worn --out out/spread-worn.pdf
 title: "DPKr-2 in a 250 m curve at 8 m/s, the inner rail spread 78 mm, leading wheelset worn"
 investigator: "railforce sample"
 notes: >-
