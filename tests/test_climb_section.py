@@ -139,6 +139,10 @@ def test_key_instants():
     assert rows[-1] == (("end",), 9)
     low = key_instants(np.radians(np.linspace(2.0, 3.0, 10)), np.linspace(0, 1e-3, 10), True)
     assert low == [(("angle", "lift", "derailed"), 9)]
+    # a wheel that drops off its rail: the deepest drop, not the largest (zero) rise
+    drop = np.array([0, 0, -0.5, -2, -5, -9, -14, -18, -12, -16.0]) * 1e-3
+    rows = key_instants(np.radians(np.full(10, 7.0)), drop, True)
+    assert rows == [(("angle",), 0), (("lift",), 7), (("derailed",), 9)]
 
 
 def _climb_histories(n=6):

@@ -246,7 +246,8 @@ def key_instants(angle: np.ndarray, lift: np.ndarray,
                  derailed: bool) -> list[tuple[tuple[str, ...], int]]:
     """The rows a report draws of one wheel's histories (``angle`` [rad], ``lift`` [m], (n,)),
     each with what it is, in time order: ``flange`` its contact angle first at FLANGE_DEG or
-    more, ``angle`` the largest contact angle, ``lift`` the largest lift, and ``derailed``
+    more, ``angle`` the largest contact angle, ``lift`` the largest lift or drop (the largest
+    ``|lift|``: a wheel that falls off its rail has a negative lift), and ``derailed``
     (the run stopped after it) or ``end``, the last row. A row that is several of these is
     drawn once with all its names; a wheel that never touched its flange has no ``flange``
     row."""
@@ -258,8 +259,9 @@ def key_instants(angle: np.ndarray, lift: np.ndarray,
         named.append(("flange", int(on[0])))
     if np.isfinite(ang).any():
         named.append(("angle", int(np.argmax(ang))))
-    if np.isfinite(lft).any():
-        named.append(("lift", int(np.argmax(lft))))
+    if np.isfinite(lft).any():  # the farthest from its rail: risen, or fallen (wheel drop)
+        named.append(("lift", int(np.argmax(np.nan_to_num(np.abs(np.asarray(lift, float)),
+                                                          nan=-np.inf)))))
     named.append(("derailed" if derailed else "end", len(ang) - 1))
     rows: dict[int, list[str]] = {}
     for name, k in named:

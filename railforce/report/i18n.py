@@ -2025,7 +2025,7 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
     "cs_at_flange": {"en": "the flange's first contact at 45° or more",
                      "uk": "перший контакт гребеня під кутом 45° або більше"},
     "cs_at_angle": {"en": "the largest contact angle", "uk": "найбільший кут контакту"},
-    "cs_at_lift": {"en": "the largest lift", "uk": "найбільший підйом"},
+    "cs_at_lift": {"en": "the largest lift or drop", "uk": "найбільший підйом або опускання"},
     "cs_at_derailed": {"en": "the last output before the derailment",
                        "uk": "останній вихідний момент перед сходом"},
     "cs_at_end": {"en": "the end of the run", "uk": "кінець розрахунку"},
