@@ -46,3 +46,21 @@ def resolve():
         return resolve_case(data, base_dir=base_dir)
 
     return _resolve
+
+
+@pytest.fixture
+def lowered_crown(monkeypatch):
+    """The climb contact's rails with their crown lowered by 28.5 mm: the new GOST flange's
+    tip is then 0.3 mm below it at rest, so the first flange contact of a lateral sinusoid
+    lifts it over and a run derails within metres (docs/climb.md 7)."""
+    import railforce.climb.vehicle as cv
+
+    orig = cv._pair_arrays
+
+    def lowered(prepared):
+        w, r, meta, sizes, h = orig(prepared)
+        meta = meta.copy()
+        meta[cv._M_CROWN] -= 0.0285
+        return w, r, meta, sizes, h
+
+    monkeypatch.setattr(cv, "_pair_arrays", lowered)

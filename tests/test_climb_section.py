@@ -275,7 +275,7 @@ def test_simulate_writes_the_animation_and_the_report_reads_it(tmp_path):
 
 
 @pytest.mark.slow
-def test_a_derailed_run_animates_and_reports_the_derailed_wheel(monkeypatch, tmp_path):
+def test_a_derailed_run_animates_and_reports_the_derailed_wheel(lowered_crown, tmp_path):
     """A run stopped by the derailed event (the rails' crown lowered by 28.5 mm, as
     test_vehicle_climb's stop: the new flange's tip passes it at the first flange contact,
     before the results count): the GIF is of the wheel the event names, and the report's
@@ -283,20 +283,10 @@ def test_a_derailed_run_animates_and_reports_the_derailed_wheel(monkeypatch, tmp
     naming the derailment at its last instant."""
     from datetime import date
 
-    import railforce.climb.vehicle as cv
     from railforce.report.i18n import Lang
     from railforce.report.simulate import build_context
     from railforce.simulation import simulate
 
-    orig = cv._pair_arrays
-
-    def lowered(prepared):
-        w, r, meta, sizes, h = orig(prepared)
-        meta = meta.copy()
-        meta[cv._M_CROWN] -= 0.0285
-        return w, r, meta, sizes, h
-
-    monkeypatch.setattr(cv, "_pair_arrays", lowered)
     raw = _raw()
     raw["track"]["irregularities"] = [
         {"type": "sinusoid", "plane": "lateral", "rail": "both", "amplitude": "6 mm",

@@ -273,7 +273,7 @@ def test_integration_stops_when_a_flange_tip_passes_the_crown(straight):
 
 
 @pytest.mark.slow
-def test_simulate_ends_with_the_derailed_event(monkeypatch, tmp_path):
+def test_simulate_ends_with_the_derailed_event(lowered_crown, tmp_path):
     """Through simulate and the CLI: a run whose flange tip passes the crown ends there, with
     the event 'derailed' first (mode flange climb), the verdict violated (the derailed wheel's
     criteria decided by it, as a lifted wheel's), and
@@ -284,18 +284,8 @@ def test_simulate_ends_with_the_derailed_event(monkeypatch, tmp_path):
 
     from typer.testing import CliRunner
 
-    import railforce.climb.vehicle as cv
     from railforce.cli import app
 
-    orig = cv._pair_arrays
-
-    def lowered(prepared):
-        w, r, meta, sizes, h = orig(prepared)
-        meta = meta.copy()
-        meta[cv._M_CROWN] -= 0.0285
-        return w, r, meta, sizes, h
-
-    monkeypatch.setattr(cv, "_pair_arrays", lowered)
     irr = [{"type": "sinusoid", "plane": "lateral", "rail": "both", "amplitude": "6 mm",
             "wavelength": "15 m", "phase": "0 deg", "start": "2 m", "fade_in": "5 m"}]
     raw = yaml.safe_load((SAMPLES / "dpkr2-profiles.yaml").read_text())

@@ -1499,6 +1499,11 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
     "v_reason_undetermined": {
         "en": "{k} criterion result(s) undetermined: {names}.",
         "uk": "Не визначено результатів за критеріями: {k} ({names})."},
+    "v_reason_derailed": {
+        "en": "The simulation followed the wheel to its derailment: {event}; nothing after it "
+              "is computed.",
+        "uk": "Розрахунок простежив колесо до його сходу з рейки: {event}; після цього нічого "
+              "не обчислюється."},
     "v_reason_event": {
         "en": "The model left its range of validity: {event}; nothing after it is evaluated.",
         "uk": "Модель вийшла за межі застосовності: {event}; після цього нічого не "

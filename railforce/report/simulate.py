@@ -902,7 +902,8 @@ def verdict_texts(block: dict, lang: Lang, *, n_criteria: int) -> dict:
                          names=_names_of(block["undetermined"], L)))
     first = block.get("first_event")
     if first:
-        reasons.append(t("v_reason_event", event=event_text(first, L)))
+        reasons.append(t("v_reason_derailed" if first.get("kind") == "derailed"
+                         else "v_reason_event", event=event_text(first, L)))
     if not n_criteria:
         reasons.append(t("v_reason_no_criteria"))
     recorded = [str(r) for r in block.get("reasons") or []]
@@ -1523,7 +1524,9 @@ def build_context(folder: str | Path, lang: Lang, *, command: str, report_date,
         lines = [t("no_criteria_static") if case.speed == 0 else
                  t("no_criteria", note=summary.get("criteria_note", ""))]
     if block.get("first_event"):
-        lines.append(t("v_reason_event", event=event_text(block["first_event"], L)))
+        first = block["first_event"]
+        lines.append(t("v_reason_derailed" if first.get("kind") == "derailed"
+                       else "v_reason_event", event=event_text(first, L)))
     state = {"satisfied": "pass", "violated": "fail"}.get(block["status"], "undetermined")
     verdict = {
         "overall": lines, "state": state, "failed": state == "fail", "run": run_block,
