@@ -3,7 +3,9 @@
 # rail spread by a raised cosine of 78 mm over 24 m (28-52 m).
 # Measured 2026-12-18 (railforce 0.8.0, 2-core machine): HOLDS; the leading inner wheel sinks
 # to -14.1 mm on the rail's gauge corner and is carried; verdict SATISFIED (Y/Q over 2 m
-# 0.485 at ws1 right against Nadal's 0.943). About 25 minutes (1437 s, 124 690 steps: the
+# 0.485 at ws1 right against Nadal's 0.943). Doubtful: the wheel's edge on the gauge corner
+# takes its normal from the wheel's chamfer, not the rail's corner, so the model carries it
+# where a real wheel may already fall (docs/climb.md 7.5). About 25 minutes (1437 s, 124 690 steps: the
 # wheel on the gauge corner makes the error control reject many steps).
 # Run it:   railforce simulate samples/dpkr2-spread-new.yaml --out out/spread-new
 #           railforce report out/spread-new --out out/spread-new.pdf
