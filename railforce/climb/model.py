@@ -218,6 +218,15 @@ def _params(st: ClimbSetup, yaw: float) -> np.ndarray:
 # -- compiled kernel ---------------------------------------------------------------------
 
 @jit
+def flange_tip_height(datum, tip_y, tip_b, ps, z):
+    """Height of a wheel's flange tip (its silhouette's lowest point at lateral ``tip_y``,
+    height ``tip_b`` below the axle) for the wheelset's centre height ``z`` relative to the
+    rail and the wheel's roll ``ps`` (the wheelset's roll, signed for its side); above the
+    rail's crown the wheel has derailed."""
+    return (datum + tip_y) * math.sin(ps) + tip_b * math.cos(ps) + z
+
+
+@jit
 def _lin(arr, row, x0, h, n, x):
     """Linear interpolation on a uniform grid (clamped at the ends)."""
     t = (x - x0) / h
@@ -625,8 +634,7 @@ def integrate(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_radius
                 status[0] = 0
                 return row
         # the right wheel's flange tip above its rail's crown: derailed
-        ps = -x[2]
-        tipz = (P_datum[1] + tip[0]) * math.sin(ps) + tip[1] * math.cos(ps) + x[1]
+        tipz = flange_tip_height(P_datum[1], tip[0], tip[1], -x[2], x[1])
         if tipz > crown:
             status[0] = 1
             status[1] = t

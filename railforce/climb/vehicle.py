@@ -41,7 +41,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from railforce._jit import jit
-from railforce.climb.model import MAX_POINTS, N_REC, ClimbSetup, prepare, wheel_forces
+from railforce.climb.model import (
+    MAX_POINTS,
+    N_REC,
+    ClimbSetup,
+    flange_tip_height,
+    prepare,
+    wheel_forces,
+)
 from railforce.contact.tables import contact_model
 from railforce.contact.wheel import (
     W_CONTACT_ANGLE,
@@ -149,18 +156,18 @@ def wheelset_climb(W, R, meta, sizes, hz, prm, y, z, phi, psi, yd, zd, phid, psi
         mz_t += mz
         ps = sgn * phi
         datum = meta[_M_DATUM, side]
-        r0 = meta[_M_R, side]
-        ps0 = sgn * phi0
-        lift = ((zr + datum * math.sin(ps) - r0 * math.cos(ps))
-                - (z0 + datum * math.sin(ps0) - r0 * math.cos(ps0)))
         # derailed: the flange tip above the rail's crown (flange climb), or the wheel's
         # field-side edge inside its rail's gauge point (wheel drop: no rail under the wheel)
         u_edge = ((meta[_M_EDGEY, side] + datum) * math.cos(ps) + sgn * yr
                   - meta[_M_EDGEB, side] * math.sin(ps))
-        margin[side] = max((datum + meta[_M_TIPY, side]) * math.sin(ps)
-                           + meta[_M_TIPB, side] * math.cos(ps) + zr - meta[_M_CROWN, side],
+        margin[side] = max(flange_tip_height(datum, meta[_M_TIPY, side], meta[_M_TIPB, side],
+                                             ps, zr) - meta[_M_CROWN, side],
                            meta[_M_UG, side] - u_edge)
         if full:
+            r0 = meta[_M_R, side]
+            ps0 = sgn * phi0
+            lift = ((zr + datum * math.sin(ps) - r0 * math.cos(ps))
+                    - (z0 + datum * math.sin(ps0) - r0 * math.cos(ps0)))
             creep_lat = 0.0
             creep_lon = 0.0
             fl_n = 0.0
@@ -397,8 +404,8 @@ def climb_summary(result) -> dict:
     The whole run counts, the run-in included (a climb is not a statistic)."""
     h = result.histories
     derailed = (getattr(result, "solver", None) or {}).get("derailed") or {}
-    limit = math.radians(45.0)
-    out = {"flange_angle_deg": 45.0, "wheelsets": []}
+    limit = FLANGE_ANGLE  # the climb contact's flange regions begin there (45 deg)
+    out = {"flange_angle_deg": math.degrees(FLANGE_ANGLE), "wheelsets": []}
     for i, ws in enumerate(result.wheelsets):
         x_ws = result.x - result.wheelset_lag[i]
         wheels = {}
