@@ -105,6 +105,12 @@ def _creep_flags(summary: dict, kind: str) -> tuple[bool | None, float | None]:
     return None, None
 
 
+#: the values of an evaluation that says nothing beyond its state and reason
+_NOTHING = {"margin": None, "governing": None, "value": None, "limit": None,
+            "verdict_status": None, "creep_above_friction": None,
+            "creep_to_friction_max": None, "model_valid": None, "first_event": None,
+            "evaluated_from_x_m": None, "evaluated_to_x_m": None, "error": None}
+
 #: the pseudo-criterion "the wheel actually derailed in the simulation" (contact.model: climb,
 #: docs/climb.md): violated at the run's derailed event, satisfied when the run reached its
 #: end without one; a run on another contact model cannot say (undetermined)
@@ -116,11 +122,8 @@ def _derailed_state(summary: dict) -> dict[str, Any]:
     model = (summary.get("contact") or {}).get("contact_model")
     event = next((e for e in summary.get("events") or [] if e.get("kind") == DERAILED), None)
     start, end = _stretch(summary)
-    out = {"margin": None, "governing": None, "value": None, "limit": None,
-           "verdict_status": (summary.get("verdict") or {}).get("status"),
-           "creep_above_friction": None, "creep_to_friction_max": None,
-           "model_valid": None, "first_event": event, "evaluated_from_x_m": start,
-           "evaluated_to_x_m": end, "error": None}
+    out = {**_NOTHING, "verdict_status": (summary.get("verdict") or {}).get("status"),
+           "first_event": event, "evaluated_from_x_m": start, "evaluated_to_x_m": end}
     if event is not None:
         return {**out, "state": "violated", "reason": event.get("message"),
                 "governing": f"{DERAILED}.{event.get('wheelset')}.{event.get('wheel')}",
@@ -154,11 +157,8 @@ def evaluation_state(summary: dict | None, criterion: str = "any",
     """
     if summary is None:
         message = (error or {}).get("message") or (error or {}).get("type") or "unknown error"
-        return {"state": "undetermined", "reason": f"the run failed: {message}",
-                "margin": None, "governing": None, "value": None, "limit": None,
-                "verdict_status": "undetermined", "creep_above_friction": None,
-                "creep_to_friction_max": None, "model_valid": None, "first_event": None,
-                "evaluated_from_x_m": None, "evaluated_to_x_m": None, "error": message}
+        return {"state": "undetermined", "reason": f"the run failed: {message}", **_NOTHING,
+                "verdict_status": "undetermined", "error": message}
     if criterion == DERAILED:
         return _derailed_state(summary)
     valid = _model_valid(summary)
