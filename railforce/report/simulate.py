@@ -685,7 +685,6 @@ def model_texts(case, summary: dict, lang: Lang) -> dict[str, str]:
     vehicle file's flange angle without friction (docs/model.md §4.2, §5)."""
     t = lang.t
     trk = case.track
-    from railforce.climb.vehicle import rail_head
     from railforce.contact.tables import reads_profiles
 
     profile = reads_profiles(case)
@@ -693,6 +692,8 @@ def model_texts(case, summary: dict, lang: Lang) -> dict[str, str]:
     k = lang.qty(trk.rail_lateral_stiffness * 1e-6, "MN/m", 1)
     c = lang.qty(trk.rail_lateral_damping * 1e-3, "kN s/m", 1)
     if climb:
+        from railforce.climb.vehicle import rail_head  # (the compiled module: climb only)
+
         angle = (summary.get("settings") or {}).get("flange_angle_deg")
         flange = t("m_flange_climb", k=k, c=c, m=lang.qty(rail_head(trk)[0], "kg", 0),
                    g1=lang.qty(angle, "deg", 1) if angle is not None else "–",
