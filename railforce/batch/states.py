@@ -7,6 +7,7 @@ import math
 from typing import Any
 
 from railforce.criteria import registry
+from railforce.verdict import EVENT_DECIDES
 
 # -- what a run's verdict says (the verdict block of summary.json, docs/outputs.md) --------
 
@@ -109,7 +110,8 @@ def _creep_flags(summary: dict, kind: str) -> tuple[bool | None, float | None]:
 _NOTHING = {"margin": None, "governing": None, "value": None, "limit": None,
             "verdict_status": None, "creep_above_friction": None,
             "creep_to_friction_max": None, "model_valid": None, "first_event": None,
-            "evaluated_from_x_m": None, "evaluated_to_x_m": None, "error": None}
+            "evaluated_from_x_m": None, "evaluated_to_x_m": None, "error": None,
+            "decided_by_derailment": None}
 
 #: the pseudo-criterion "the wheel actually derailed in the simulation" (contact.model: climb,
 #: docs/climb.md): violated at the run's derailed event, satisfied when the run reached its
@@ -118,9 +120,13 @@ DERAILED = "derailed"
 
 
 def _derailed_state(summary: dict) -> dict[str, Any]:
-    """:func:`evaluation_state` of the :data:`DERAILED` pseudo-criterion."""
+    """:func:`evaluation_state` of the :data:`DERAILED` pseudo-criterion. The event is looked
+    for among the run's events and as the verdict's first event (a summary that lists only
+    its first event, as a batch keeps it, still says that the wheel derailed)."""
     model = (summary.get("contact") or {}).get("contact_model")
-    event = next((e for e in summary.get("events") or [] if e.get("kind") == DERAILED), None)
+    first = (summary.get("verdict") or {}).get("first_event")
+    event = next((e for e in [*(summary.get("events") or []), first]
+                  if isinstance(e, dict) and e.get("kind") == DERAILED), None)
     start, end = _stretch(summary)
     out = {**_NOTHING, "verdict_status": (summary.get("verdict") or {}).get("status"),
            "first_event": event, "evaluated_from_x_m": start, "evaluated_to_x_m": end}
@@ -153,7 +159,8 @@ def evaluation_state(summary: dict | None, criterion: str = "any",
 
     Returns a dict: state, reason, margin, governing, value, limit, verdict_status,
     creep_above_friction, creep_to_friction_max, model_valid, first_event, evaluated_from_x_m,
-    evaluated_to_x_m, error.
+    evaluated_to_x_m, error, decided_by_derailment (violated only by results the run's
+    derailed event decided, contact.model: climb: not by the criterion's own value).
     """
     if summary is None:
         message = (error or {}).get("message") or (error or {}).get("type") or "unknown error"
@@ -213,6 +220,11 @@ def evaluation_state(summary: dict | None, criterion: str = "any",
         gov = min(governing_list, key=_margin_key)
     creep, ratio = _creep_flags(summary, criterion)
     start, end = _stretch(summary)
+    # violated only because the wheel derailed (a result the derailed event decided: Y/Q =
+    # inf of a wheel off its rail, railforce.verdict), not by the criterion's own value
+    derailment = EVENT_DECIDES[DERAILED]
+    by_derailment = (state == "violated" and bool(worst) and
+                     all(str(r[2] or "").startswith(derailment) for r in worst))
     return {"state": state, "reason": "; ".join(reasons) if reasons else None,
             "margin": (float(gov["margin"]) if gov and isinstance(gov.get("margin"), int | float)
                        and gov["margin"] == gov["margin"] else None),
@@ -222,7 +234,8 @@ def evaluation_state(summary: dict | None, criterion: str = "any",
             "verdict_status": (verdict or {}).get("status"),
             "creep_above_friction": creep, "creep_to_friction_max": ratio,
             "model_valid": valid, "first_event": event,
-            "evaluated_from_x_m": start, "evaluated_to_x_m": end, "error": None}
+            "evaluated_from_x_m": start, "evaluated_to_x_m": end, "error": None,
+            "decided_by_derailment": by_derailment}
 
 
 def criterion_state(summary: dict, criterion: str) -> tuple[bool, float | None, str | None]:

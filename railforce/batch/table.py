@@ -48,12 +48,17 @@ def compact_summary(summary: dict) -> dict:
         "warnings": list(summary.get("warnings", [])),
         "verdict_creep_check": summary.get("verdict_creep_check"),
         "verdict": dict(verdict) if isinstance(verdict, dict) else None,
-        "events": list(summary.get("events") or [])[:1],
+        # the first event, and a derailed one (contact.model: climb) wherever it is: the
+        # search's derailed criterion reads it (a wheel lift on the other wheel may come first)
+        "events": [e for i, e in enumerate(summary.get("events") or [])
+                   if i == 0 or (isinstance(e, dict) and e.get("kind") == "derailed")],
         "model_valid": summary.get("model_valid"),
         "model_valid_until_x_m": summary.get("model_valid_until_x_m"),
         "evaluation": {k: (summary.get("evaluation") or {}).get(k)
                        for k in ("from_x_m", "to_x_m", "from_t_s", "to_t_s")},
         "curves": summary.get("curves"),
+        # the contact model: the search's derailed criterion can only be satisfied on climb
+        "contact": {"contact_model": (summary.get("contact") or {}).get("contact_model")},
     }
 
 
