@@ -759,16 +759,55 @@ def batch(
 CRITICAL_UNDETERMINED_EXIT = EXIT_UNDETERMINED
 
 
+def _critical_answer(res, criterion: str, vary: str) -> Text:
+    """The answer line of one criterion of ``railforce critical`` (``res``: the
+    SearchResult, or one entry of its ``criteria`` as a namespace)."""
+    u = res.unit if res.unit != "-" else ""
+    if res.status == "bracketed":
+        return Text.assemble(
+            ("answer: ", "bold"), f"the first violation of {criterion} lies between "
+            f"{vary} = {res.passing:.6g} {u} (satisfied) and {res.violating:.6g} {u} "
+            f"(violated); bracket width {res.width:.3g} {u} <= tolerance "
+            f"{res.tolerance:.3g} {u}, {res.iterations} iteration(s) after the scan")
+    if res.status == "not_violated":
+        return Text.assemble(("answer: ", "bold"), f"{criterion} is satisfied at every "
+                             f"evaluated {vary} in {res.low:.6g}-{res.high:.6g} {u} "
+                             f"({len(res.evaluations)} evaluations)")
+    if res.status == "violated_at_low":
+        return Text.assemble(("answer: ", "bold"), f"{criterion} is already violated "
+                             f"at {vary} = {res.low:.6g} {u}")
+    return Text.assemble(("answer: ", "bold red"), "undetermined: ", res.reason or "")
+
+
+def _critical_validity(v: dict) -> Text | None:
+    if v.get("creep_above_friction") or v.get("outside_model_range"):
+        what = [w for w, on in (("creep forces above mu Q", v.get("creep_above_friction")),
+                                ("runs outside the model's range",
+                                 v.get("outside_model_range"))) if on]
+        return Text.assemble(("warning: ", "bold yellow"), "the answer rests on "
+                             + " and ".join(what) + " (see the notes)")
+    return None
+
+
+#: how the comparison with the derailment is shown (railforce.batch.search.compare_to_derailed)
+_COMPARISON_STYLE = {"conservative": "[green]conservative[/green]",
+                     "no_margin": "[bold red]NO MARGIN[/bold red]",
+                     "not_conservative": "[bold red]NOT CONSERVATIVE[/bold red]",
+                     "undetermined": "[bold yellow]undetermined[/bold yellow]"}
+
+
 @app.command()
 @user_errors
 def critical(
     case: Annotated[Path, typer.Argument(help="The case file (track and vehicle).",
                                          show_default=False)],
-    criterion: Annotated[str, typer.Option(
+    criterion: Annotated[list[str], typer.Option(
         "--criterion", "-c", help="The criterion, as in summary.json: one that 'railforce "
                                   "criteria' lists (derailment_yq_2m, wheel_unloading, ...), "
                                   "any, or derailed (contact.model: climb: the wheel "
-                                  "actually derails in the simulation).",
+                                  "actually derails in the simulation). Repeatable: every "
+                                  "criterion is answered from one pool of runs; with "
+                                  "derailed among them, how conservative each other one was.",
         show_default=False)],
     low: Annotated[str, typer.Option("--from", help="Lowest value, with its unit, e.g. "
                                                     "'10 m/s'.", show_default=False)],
@@ -799,14 +838,19 @@ def critical(
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar.")] = False,
 ) -> None:
     """The lowest value of a parameter (speed, defect amplitude, ...) at which a criterion is
-    violated: a scan, then k-section of the first crossing.
+    violated: a scan, then k-section of the first crossing. Several --criterion: each is
+    answered from one pool of runs; with --criterion derailed among them, how conservative
+    each other criterion was against the derailment (docs/batch.md section 6).
 
-    Exit code 0 with an answer (bracketed, not violated, violated at --from), 1 for a user
-    error (also an --out folder holding an incomplete search of other options, without
-    --force), 3 when the answer is undetermined (the first value that is not satisfied is a
-    failed run or one whose verdict cannot be given: the model left its range). Until the
-    search ends its search.json says "complete": false (docs/batch.md).
+    Exit code 0 with an answer (bracketed, not violated, violated at --from; for several
+    criteria: every one), 1 for a user error (also an --out folder holding an incomplete
+    search of other options, without --force), 3 when an answer is undetermined (the first
+    value that is not satisfied is a failed run or one whose verdict cannot be given: the
+    model left its range). Until the search ends its search.json says "complete": false
+    (docs/batch.md).
     """
+    from types import SimpleNamespace
+
     from rich.table import Table
 
     from railforce.batch import find_critical
@@ -820,65 +864,121 @@ def critical(
             fixed[key.strip()] = float(value)
         except ValueError:
             fixed[key.strip()] = value.strip()
+    names = list(criterion)
     executor = _executor_for(workers, scheduler)
     bar, update = _batch_progress(quiet, "search")
     try:
         with bar:
-            res = find_critical(case, vary, low, high, criterion=criterion, tolerance=tol,
-                                scan=scan, per_iteration=per_iteration, fixed=fixed,
-                                out_dir=out, executor=executor, progress=update,
-                                force=force)
+            res = find_critical(case, vary, low, high,
+                                criterion=names[0] if len(names) == 1 else names,
+                                tolerance=tol, scan=scan, per_iteration=per_iteration,
+                                fixed=fixed, out_dir=out, executor=executor,
+                                progress=update, force=force)
     finally:
         executor.close()
-    table = Table(title=f"{vary} against {criterion} ({len(res.evaluations)} evaluations)",
-                  title_justify="left")
-    for col in (f"{vary} \\[{res.unit}]", "state", "margin [%]", "governing", "validity",
-                "iteration"):
-        table.add_column(col, justify="left" if col in ("governing", "state", "validity")
-                         else "right")
-    for e in res.evaluations:
-        state = _STATE_STYLE.get(e["state"], e["state"])
-        if e["status"] == "failed":
-            state += " (failed)"
-        margin = "" if e["margin"] is None else f"{e['margin'] * 100:+.1f}"
-        flags = _flags(e)
-        if e["state"] == "undetermined" and e.get("reason"):
-            flags = "; ".join(x for x in (flags, str(e["reason"])[:160]) if x)
-        table.add_row(f"{e['value']:.6g}", state, margin, e["governing"] or "", flags,
-                      str(e["iteration"]))
     console = _out()
-    console.print(table)
     u = res.unit if res.unit != "-" else ""
-    if res.status == "bracketed":
-        console.print(Text.assemble(
-            ("answer: ", "bold"), f"the first violation of {criterion} lies between "
-            f"{vary} = {res.passing:.6g} {u} (satisfied) and {res.violating:.6g} {u} "
-            f"(violated); bracket width {res.width:.3g} {u} <= tolerance "
-            f"{res.tolerance:.3g} {u}, {res.iterations} iteration(s) after the scan"))
-    elif res.status == "not_violated":
-        console.print(Text.assemble(("answer: ", "bold"), f"{criterion} is satisfied at every "
-                                    f"evaluated {vary} in {res.low:.6g}-{res.high:.6g} {u} "
-                                    f"({len(res.evaluations)} evaluations)"))
-    elif res.status == "violated_at_low":
-        console.print(Text.assemble(("answer: ", "bold"), f"{criterion} is already violated "
-                                    f"at {vary} = {res.low:.6g} {u}"))
+    if len(names) == 1:
+        table = Table(title=f"{vary} against {names[0]} ({len(res.evaluations)} evaluations)",
+                      title_justify="left")
+        for col in (f"{vary} \\[{res.unit}]", "state", "margin [%]", "governing", "validity",
+                    "iteration"):
+            table.add_column(col, justify="left" if col in ("governing", "state", "validity")
+                             else "right")
+        for e in res.evaluations:
+            state = _STATE_STYLE.get(e["state"], e["state"])
+            if e["status"] == "failed":
+                state += " (failed)"
+            margin = "" if e["margin"] is None else f"{e['margin'] * 100:+.1f}"
+            flags = _flags(e)
+            if e["state"] == "undetermined" and e.get("reason"):
+                flags = "; ".join(x for x in (flags, str(e["reason"])[:160]) if x)
+            table.add_row(f"{e['value']:.6g}", state, margin, e["governing"] or "", flags,
+                          str(e["iteration"]))
+        console.print(table)
+        console.print(_critical_answer(res, names[0], vary))
+        warning = _critical_validity(res.validity or {})
+        if warning is not None:
+            console.print(warning)
+        for c in res.crossings:
+            console.print(f"  change {c['change']} between {c['from']:.6g} and {c['to']:.6g} {u}")
     else:
-        console.print(Text.assemble(("answer: ", "bold red"), "undetermined: ",
-                                    res.reason or ""))
-    v = res.validity or {}
-    if v.get("creep_above_friction") or v.get("outside_model_range"):
-        what = [w for w, on in (("creep forces above mu Q", v.get("creep_above_friction")),
-                                ("runs outside the model's range",
-                                 v.get("outside_model_range"))) if on]
-        console.print(Text.assemble(("warning: ", "bold yellow"), "the answer rests on "
-                                    + " and ".join(what) + " (see the notes)"))
-    for c in res.crossings:
-        console.print(f"  change {c['change']} between {c['from']:.6g} and {c['to']:.6g} {u}")
+        table = Table(title=f"{vary} against {', '.join(names)} ({len(res.evaluations)} "
+                            "evaluations, one run each)", title_justify="left")
+        table.add_column(f"{vary} \\[{res.unit}]", justify="right")
+        for name in names:
+            table.add_column(f"{name}\nstate, margin [%]", justify="left")
+        table.add_column("validity", justify="left")
+        table.add_column("iteration", justify="right")
+        for e in res.evaluations:
+            cells = []
+            for name in names:
+                st = (e.get("states") or {}).get(name) or {}
+                cell = _STATE_STYLE.get(st.get("state"), str(st.get("state")))
+                if st.get("margin") is not None:
+                    cell += f" {st['margin'] * 100:+.1f}"
+                if st.get("decided_by_derailment"):
+                    cell += " (by the derailment)"
+                cells.append(cell)
+            flags = _flags(e) + (" (failed)" if e["status"] == "failed" else "")
+            table.add_row(f"{e['value']:.6g}", *cells, flags, str(e["iteration"]))
+        console.print(table)
+        for entry in res.criteria:
+            one = SimpleNamespace(**{**entry, "unit": res.unit, "low": res.low,
+                                     "high": res.high, "tolerance": res.tolerance,
+                                     "evaluations": res.evaluations})
+            console.print(Text.assemble((f"{entry['criterion']}: ", "bold"),
+                                        _critical_answer(one, entry["criterion"], vary)))
+            warning = _critical_validity(entry.get("validity") or {})
+            if warning is not None:
+                console.print(Text.assemble("  ", warning))
+            for c in entry.get("crossings") or []:
+                console.print(f"  change {c['change']} between {c['from']:.6g} and "
+                              f"{c['to']:.6g} {u}")
+            for note in entry.get("notes") or []:
+                console.print(Text.assemble(("  note: ", "bold yellow"), note))
+        if res.comparison:
+            comp = Table(title="How conservative each criterion was (against derailed: the "
+                               "wheel derailed in the simulation)", title_justify="left")
+            for col in ("criterion", f"first exceeded \\[{res.unit}]",
+                        f"derailed \\[{res.unit}]", f"margin \\[{res.unit}]", "margin [%]",
+                        "verdict"):
+                comp.add_column(col, justify="left" if col in ("criterion", "verdict")
+                                else "right")
+
+            def span(p, q, status):
+                if status == "violated_at_low":
+                    return f"<= {q:.6g}"
+                if status == "not_violated":
+                    return f"> {res.high:.6g}"
+                if p is None or q is None:
+                    return "?"
+                return f"{p:.6g}-{q:.6g}"
+
+            for cmp in res.comparison:
+                m = cmp["margin"] if cmp["margin"] is not None else cmp["margin_low"]
+                at_least = cmp["margin"] is None and cmp["margin_low"] is not None
+                comp.add_row(cmp["criterion"],
+                             span(cmp["criterion_passing"], cmp["criterion_upper"],
+                                  cmp["criterion_status"]),
+                             span(cmp["derailed_passing"], cmp["derailed_upper"],
+                                  cmp["derailed_status"]),
+                             "" if m is None else (">= " if at_least else "") + f"{m:.3g}",
+                             "" if cmp["margin_percent"] is None else
+                             (">= " if at_least else "") + f"{cmp['margin_percent']:.3g}",
+                             _COMPARISON_STYLE.get(cmp["status"], cmp["status"]))
+            console.print(comp)
+            for cmp in res.comparison:
+                loud = cmp["status"] in ("not_conservative", "no_margin")
+                console.print(Text.assemble(
+                    ("warning: " if loud else "comparison: ",
+                     "bold red" if loud else "bold"), cmp["text"]))
     for note in res.notes:
         console.print(Text.assemble(("note: ", "bold yellow"), note))
     if out is not None:
         console.print(f"wrote {out}/search.json and {out}/evaluations.csv")
-    if res.status == "undetermined":
+    if any(entry["status"] == "undetermined" for entry in res.criteria) or \
+            res.status == "undetermined":
         raise typer.Exit(code=CRITICAL_UNDETERMINED_EXIT)
 
 

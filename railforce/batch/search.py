@@ -11,7 +11,7 @@ import os
 import shutil
 import tempfile
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -70,6 +70,12 @@ class SearchResult:
         value and the upper end; for "not_violated" every evaluation)
     counts : evaluations per state
     notes : what the answer rests on, in sentences, for the report
+    criteria : the answer for each criterion searched (``criterion``, ``status``,
+        ``passing``, ``violating``, ``upper``, ``upper_state``, ``reason``,
+        ``first_violated``, ``width``, ``iterations``, ``crossings``, ``counts``,
+        ``validity``, ``notes``), in the order given; the first is also the top level's
+    comparison : with ``derailed`` among several criteria, for every other criterion how
+        conservative it was against the derailment (:func:`compare_to_derailed`)
     """
 
     parameter: str
@@ -93,6 +99,8 @@ class SearchResult:
     first_violated: float | None = None
     validity: dict = field(default_factory=dict)
     counts: dict = field(default_factory=dict)
+    criteria: list[dict] = field(default_factory=list)
+    comparison: list[dict] = field(default_factory=list)
 
     @property
     def width(self) -> float | None:
@@ -165,46 +173,88 @@ def bracket_first_crossing(evaluate: Callable[[list[float], int], dict[float, An
     real violation and the bracket reached the tolerance; "undetermined" when the upper end
     is an undetermined evaluation (at the lowest value too) or the tolerance was not reached.
     """
-    seen: dict[float, str] = {}
+    return bracket_first_crossings(
+        lambda values, it: {v: {"": st} for v, st in evaluate(values, it).items()}, low, high,
+        ("",), tolerance=tolerance, scan=scan, per_iteration=per_iteration,
+        max_iterations=max_iterations)[""]
+
+
+def bracket_first_crossings(evaluate: Callable[[list[float], int], dict[float, dict]],
+                            low: float, high: float, criteria: Sequence[str], *,
+                            tolerance: float, scan: int = 7, per_iteration: int = 3,
+                            max_iterations: int = 30) -> dict[str, Bracket]:
+    """:func:`bracket_first_crossing` of several criteria over one shared pool of
+    evaluations: ``evaluate(values, iteration)`` returns value -> {criterion: state} (one
+    run answers every criterion). The scan is common; then, per iteration, every criterion
+    whose bracket is still wider than ``tolerance`` adds ``per_iteration`` values inside it,
+    all of them evaluated as one batch (a value two criteria need is evaluated once). Every
+    value evaluated for one criterion narrows the bracket of another it falls in (the first
+    change among all the values evaluated inside the bracket), so the brackets of two
+    criteria are read on the same values: one never lies strictly inside the other's.
+    """
+    seen: dict[float, dict[str, str]] = {}
 
     def run(values: list[float], it: int) -> None:
-        seen.update({v: _as_state(st) for v, st in evaluate(values, it).items()})
+        new = list(dict.fromkeys(v for v in values if v not in seen))
+        if new:
+            got = evaluate(new, it)
+            seen.update({v: {c: _as_state(got[v][c]) for c in criteria} for v in new})
 
-    def first_change(points: list[float]) -> tuple[float, float] | str | None:
+    def first_change(points: list[float], c: str) -> tuple[float, float] | str | None:
         for i, p in enumerate(points):
-            if seen[p] != "satisfied":
+            if seen[p][c] != "satisfied":
                 return "low" if i == 0 else (points[i - 1], p)
         return None
 
+    def wide(b: list) -> bool:
+        return b[1] - b[0] > tolerance * (1 + 1e-9)
+
     scan_points = [low + (high - low) * i / (scan - 1) for i in range(scan)]
     run(scan_points, 0)
-    crossings = [{"from": p, "to": q, "change": f"{_WORD[seen[p]]}->{_WORD[seen[q]]}"}
-                 for p, q in zip(scan_points, scan_points[1:], strict=False)
-                 if seen[p] != seen[q]]
-    change = first_change(scan_points)
-    if change is None:
-        return Bracket("not_violated", None, None, 0, crossings, converged=True)
-    if change == "low":
-        state = seen[scan_points[0]]
-        return Bracket("violated_at_low" if state == "violated" else "undetermined", None,
-                       scan_points[0] if state == "violated" else None, 0, crossings,
-                       upper=scan_points[0], upper_state=state, converged=True)
-    passing, upper = change
-    iterations = 0
-    while upper - passing > tolerance * (1 + 1e-9) and iterations < max_iterations:
-        iterations += 1
-        inner = [passing + (upper - passing) * (i + 1) / (per_iteration + 1)
-                 for i in range(per_iteration)]
-        run(inner, iterations)
-        nxt = first_change([passing, *inner, upper])
-        if not isinstance(nxt, tuple):  # pragma: no cover - passing is satisfied, upper not
+    out: dict[str, Bracket] = {}
+    active: dict[str, list] = {}  # criterion -> [passing, upper, iterations, crossings]
+    for c in criteria:
+        crossings = [{"from": p, "to": q,
+                      "change": f"{_WORD[seen[p][c]]}->{_WORD[seen[q][c]]}"}
+                     for p, q in zip(scan_points, scan_points[1:], strict=False)
+                     if seen[p][c] != seen[q][c]]
+        change = first_change(scan_points, c)
+        if change is None:
+            out[c] = Bracket("not_violated", None, None, 0, crossings, converged=True)
+        elif change == "low":
+            state = seen[scan_points[0]][c]
+            out[c] = Bracket("violated_at_low" if state == "violated" else "undetermined",
+                             None, scan_points[0] if state == "violated" else None, 0,
+                             crossings, upper=scan_points[0], upper_state=state,
+                             converged=True)
+        else:
+            active[c] = [*change, 0, crossings]
+    iteration = 0
+    while True:
+        for c, b in active.items():  # the values evaluated inside the bracket, for any one
+            inner = sorted(v for v in seen if b[0] < v < b[1])
+            if inner:
+                nxt = first_change([b[0], *inner, b[1]], c)
+                if isinstance(nxt, tuple):  # always: passing is satisfied, upper is not
+                    b[0], b[1] = nxt
+        need = [c for c, b in active.items() if wide(b) and b[2] < max_iterations]
+        if not need:
             break
-        passing, upper = nxt
-    done = upper - passing <= tolerance * (1 + 1e-9)
-    state = seen[upper]
-    status = "bracketed" if done and state == "violated" else "undetermined"
-    return Bracket(status, passing, upper if state == "violated" else None, iterations,
-                   crossings, upper=upper, upper_state=state, converged=done)
+        iteration += 1
+        values = []
+        for c in need:
+            b = active[c]
+            b[2] += 1
+            values += [b[0] + (b[1] - b[0]) * (i + 1) / (per_iteration + 1)
+                       for i in range(per_iteration)]
+        run(values, iteration)
+    for c, (passing, upper, iterations, crossings) in active.items():
+        done = not wide([passing, upper])
+        state = seen[upper][c]
+        out[c] = Bracket("bracketed" if done and state == "violated" else "undetermined",
+                         passing, upper if state == "violated" else None, iterations,
+                         crossings, upper=upper, upper_state=state, converged=done)
+    return {c: out[c] for c in criteria}
 
 
 def _check_search_folder(out: Path) -> None:
@@ -295,7 +345,9 @@ def _request_text(request: dict) -> str:
     unit = request.get("unit") or ""
     u = f" {unit}" if unit and unit != "-" else ""
     fixed = request.get("fixed") or {}
-    return (f"--vary {request.get('parameter')} --criterion {request.get('criterion')} "
+    names = request.get("criteria") or [request.get("criterion")]
+    return (f"--vary {request.get('parameter')} "
+            + "".join(f"--criterion {c} " for c in names) +
             f"--from {request.get('low'):.6g}{u} --to {request.get('high'):.6g}{u} --tol "
             f"{request.get('tolerance'):.6g}{u} --scan {request.get('scan')} --per-iteration "
             f"{request.get('per_iteration')}"
@@ -314,6 +366,254 @@ EVALUATION_COLUMNS = (
     "verdict_status", "creep_above_friction", "creep_to_friction_max", "model_valid",
     "first_event_kind", "first_event_x_m", "evaluated_from_x_m", "evaluated_to_x_m",
     "status", "iteration", "case_id", "error")
+
+
+#: the per-criterion fields of an evaluation (search.json ``evaluations[].states``)
+_STATE_KEYS = ("state", "reason", "margin", "governing", "creep_above_friction",
+               "creep_to_friction_max", "model_valid", "first_event", "decided_by_derailment")
+#: the per-criterion columns of evaluations.csv of a search of several criteria
+_STATE_COLUMNS = ("state", "reason", "margin", "governing", "decided_by_derailment")
+
+
+def _table_text(criteria: Sequence[str], ordered: list[dict]) -> str:
+    """evaluations.csv: the columns of the first criterion; with several criteria,
+    ``<criterion>.state``, ``.reason``, ``.margin``, ``.governing``,
+    ``.decided_by_derailment`` of each after them."""
+    columns = list(EVALUATION_COLUMNS)
+    rows = ordered
+    if len(criteria) > 1:
+        columns += [f"{c}.{k}" for c in criteria for k in _STATE_COLUMNS]
+        rows = [{**e, **{f"{c}.{k}": (e.get("states") or {}).get(c, {}).get(k)
+                         for c in criteria for k in _STATE_COLUMNS}} for e in ordered]
+    return _csv_text(columns, rows)
+
+
+def _view(e: dict, criterion: str) -> dict:
+    """Evaluation ``e`` as a search of ``criterion`` alone would have written it."""
+    own = (e.get("states") or {}).get(criterion)
+    return {**e, **own} if own else e
+
+
+def _answer(criterion: str, found: Bracket, ordered: list[dict], u: str, tol: float) -> dict:
+    """The answer for one criterion from its bracket and the shared evaluations: the status,
+    the bracket, the reason when undetermined, the counts, what it rests on and its notes
+    (``_own_notes`` and ``_validity_notes``, both in ``notes``)."""
+    views = [_view(e, criterion) for e in ordered]
+    by_value = {e["value"]: e for e in views}
+    status, passing = found.status, found.passing
+    counts = {st: sum(e["state"] == st for e in views) for st in STATES}
+    upper_ev = by_value.get(found.upper) if found.upper is not None else None
+    passing_ev = by_value.get(passing) if passing is not None else None
+    violated_values = [e["value"] for e in views if e["state"] == "violated"
+                       and (passing is None or e["value"] > passing)]
+    first_violated = violated_values[0] if violated_values else None
+    reason = None
+    if status == "undetermined":
+        if found.upper_state == "undetermined":
+            where = ("at the lowest value" if passing is None else
+                     f"above {_fmt_value(passing, u)} (satisfied)")
+            reason = (f"the first value that is not satisfied, "
+                      f"{_fmt_value(found.upper, u)}, {where}, is an undetermined run: "
+                      f"{upper_ev['reason'] if upper_ev else 'no verdict'}")
+            if first_violated is not None:
+                reason += (f"; the lowest evaluated violation is at "
+                           f"{_fmt_value(first_violated, u)}")
+        else:
+            reason = (f"the bracket ({_fmt_value(passing, u)}, "
+                      f"{_fmt_value(found.upper, u)}] did not reach the tolerance "
+                      f"{_fmt_value(tol, u)} in {found.iterations} iterations")
+    own = []
+    if len(found.crossings) > 1:
+        own.append(f"the response is not monotonic in this range: {len(found.crossings)} "
+                   "changes between scan points; the first is bracketed")
+    if counts["undetermined"]:
+        failed = sum(e["status"] == "failed" for e in views)
+        own.append(f"{counts['undetermined']} of {len(views)} evaluation(s) are "
+                   f"undetermined ({failed} failed; see evaluations.csv)")
+    events = [e for e in views if e.get("first_event") and e["state"] == "violated"]
+    if events:
+        own.append(f"{len(events)} violated evaluation(s) left the model's range (e.g. "
+                   f"{_event_text(events[0]['first_event'])} at "
+                   f"{_fmt_value(events[0]['value'], u)}): a validity event is a "
+                   "violation, never a pass")
+    if status == "violated_at_low":
+        own.append("the lowest scanned value already violates the criterion: the "
+                   "crossing is below the range; lower 'low'")
+    if status == "undetermined" and reason:
+        own.append(f"undetermined: {reason}")
+    validity, validity_notes = _search_validity(status, passing_ev, upper_ev, views, u)
+    width = (abs(found.upper - passing) if passing is not None and found.upper is not None
+             else None)
+    return {"criterion": criterion, "status": status, "passing": passing,
+            "violating": found.violating, "upper": found.upper,
+            "upper_state": found.upper_state, "reason": reason,
+            "first_violated": first_violated, "width": width,
+            "iterations": found.iterations, "crossings": found.crossings, "counts": counts,
+            "validity": validity,
+            "decided_by_derailment": (upper_ev or {}).get("decided_by_derailment"),
+            "notes": own + validity_notes, "_own_notes": own,
+            "_validity_notes": validity_notes}
+
+
+# -- how conservative each criterion was (issue 15, item 4) -----------------------------
+
+#: the verdicts of :func:`compare_to_derailed`, from safe to dangerous
+COMPARISON_STATUSES = ("conservative", "no_margin", "not_conservative", "undetermined")
+
+
+def _between(p: float | None, q: float | None, u: str) -> str:
+    """``62-63 mm``: a bracket (p, q] in words."""
+    unit = f" {u}" if u and u != "-" else ""
+    return f"{p:.6g}-{q:.6g}{unit}"
+
+
+def compare_to_derailed(x: dict, d: dict, low: float, high: float, u: str) -> dict:
+    """How conservative criterion ``x`` was against the derailment ``d`` (both answers of
+    one search, :func:`_answer`): the first crossings compared on the shared evaluations.
+
+    status: "conservative" (``x`` was first exceeded at a value at which the wheel stayed on
+    its rail: its bracket ends at or below the derailment's), "no_margin" (``x`` is first
+    not satisfied in the derailment's own bracket, e.g. only in the run that derailed: it
+    flagged nothing below the derailment at the search's resolution), "not_conservative"
+    (``x`` was satisfied where the wheel derailed, or never exceeded: the dangerous case),
+    "undetermined" (either answer is undetermined, or neither crossed in the range).
+    ``margin`` (> 0: below the derailment) is the difference of the brackets' middles,
+    ``margin_low`` / ``margin_high`` its bounds from the brackets' ends (``margin_low``
+    alone: "at least"), ``margin_percent`` the margin over the derailment value (the middle
+    of its bracket; ``high`` when the wheel did not derail in the range). ``text`` says it
+    in one sentence.
+    """
+    name = x["criterion"]
+    xs, ds = x["status"], d["status"]
+    xp, xu = x.get("passing"), x.get("upper")
+    dp, du = d.get("passing"), d.get("upper")
+    out = {"criterion": name, "status": "undetermined", "criterion_status": xs,
+           "criterion_passing": xp, "criterion_upper": xu,
+           "criterion_upper_state": x.get("upper_state"), "derailed_status": ds,
+           "derailed_passing": dp, "derailed_upper": du, "margin": None,
+           "margin_low": None, "margin_high": None, "margin_percent": None,
+           "at_derailment": None, "decided_by_derailment": x.get("decided_by_derailment"),
+           "case": None, "reason": None, "text": ""}
+
+    def first_x() -> str:
+        if xs == "violated_at_low":
+            return f"{name} was exceeded already at the lowest value, {_fmt_value(xu, u)}"
+        word = ("violated, by the derailment itself," if x.get("decided_by_derailment") else
+                "exceeded" if x.get("upper_state") == "violated" else "not satisfied")
+        return f"{name} was first {word} at {_between(xp, xu, u)}"
+
+    def derail() -> str:
+        if ds == "violated_at_low":
+            return f"the wheel derailed already at the lowest value, {_fmt_value(du, u)}"
+        if ds == "not_violated":
+            return f"the wheel did not derail up to {_fmt_value(high, u)}"
+        return f"the wheel derailed at {_between(dp, du, u)}"
+
+    def pct(m: float | None, ref: float | None) -> float | None:
+        return None if m is None or not ref else 100.0 * m / abs(ref)
+
+    def ptxt(m: float | None, ref: float | None) -> str:
+        p = pct(m, ref)
+        return "" if p is None else f" ({p:.3g} %)"
+
+    def done(case: str, status: str, text: str, **kw) -> dict:
+        out.update(case=case, status=status, text=text, **kw)
+        return out
+
+    if ds == "undetermined":
+        return done("derailed_undetermined", "undetermined",
+                    f"undetermined: the derailment's own answer is "
+                    f"undetermined ({d.get('reason')})", reason=d.get("reason"))
+    if ds == "not_violated":
+        if xs in ("bracketed", "violated_at_low"):
+            m = high - xu
+            return done("below_no_derailment", "conservative",
+                        f"{first_x()}, {derail()}: {name} flagged the danger "
+                        f"at least {_fmt_value(m, u)}{ptxt(m, high)} below the "
+                        "highest value searched", margin_low=m, margin_percent=pct(m, high))
+        if xs == "not_violated":
+            reason = (f"neither was {name} exceeded nor did the wheel derail in "
+                      f"{_fmt_value(low, u)}-{_fmt_value(high, u)}: widen the range")
+            return done("neither", "undetermined", f"undetermined: {reason}", reason=reason)
+        return done("criterion_undetermined", "undetermined",
+                    f"undetermined: {name}'s answer is undetermined "
+                    f"({x.get('reason')}); {derail()}", reason=x.get("reason"))
+    if ds == "violated_at_low":
+        if xs == "violated_at_low":
+            reason = (f"{name} is exceeded and the wheel derails already at the lowest value "
+                      f"{_fmt_value(low, u)}: lower the lowest value")
+            return done("both_at_low", "undetermined", f"undetermined: {reason}", reason=reason)
+        if xs in ("bracketed", "not_violated") or xp is not None:
+            return done("satisfied_at_low", "not_conservative",
+                        f"NOT CONSERVATIVE: {name} was satisfied at "
+                        f"the lowest value, {_fmt_value(low, u)}, where the wheel derailed "
+                        "already: it did not flag the danger", at_derailment=False)
+        return done("criterion_undetermined", "undetermined",
+                    f"undetermined: {name}'s answer is undetermined "
+                    f"({x.get('reason')}); {derail()}", reason=x.get("reason"))
+    # the wheel derailed in (dp, du]
+    if xs == "not_violated":
+        return done("never", "not_conservative", f"NOT CONSERVATIVE: {name} was satisfied at every "
+                    f"evaluated value up to {_fmt_value(high, u)}, {derail()}: it never "
+                    "flagged the danger", at_derailment=False)
+    if xp is not None and xp >= du:
+        return done("above", "not_conservative", f"NOT CONSERVATIVE: {first_x()}, above the "
+                    f"derailment: {derail()} ({name} was satisfied at {_fmt_value(xp, u)}, "
+                    f"where the wheel had derailed at {_fmt_value(du, u)})",
+                    at_derailment=False)
+    if xs == "violated_at_low":
+        m = dp - xu
+        return done("below_at_low", "conservative",
+                    f"{first_x()}, {derail()}: {name} flagged the danger at "
+                    f"least {_fmt_value(m, u)}{ptxt(m, (dp + du) / 2)} below the "
+                    "derailment", margin_low=m, margin_percent=pct(m, (dp + du) / 2))
+    if xu is not None and xu <= dp:
+        if xs != "bracketed":
+            return done("criterion_undetermined", "undetermined",
+                        f"undetermined: {name}'s answer is undetermined "
+                        f"({x.get('reason')}); {derail()}", reason=x.get("reason"))
+        mid_d = (dp + du) / 2
+        m, lo, hi = mid_d - (xp + xu) / 2, dp - xu, du - xp
+        return done("below", "conservative", f"{first_x()}, {derail()}: {name} flagged the danger "
+                    f"{_fmt_value(m, u)}{ptxt(m, mid_d)} below the derailment "
+                    f"(between {_fmt_value(lo, u)} and {_fmt_value(hi, u)} from the brackets' "
+                    "ends)", margin=m, margin_low=lo, margin_high=hi,
+                    margin_percent=pct(m, mid_d))
+    # the brackets overlap: on shared evaluations, the same bracket (dp, du]
+    at = xu is not None and abs(xu - du) <= 1e-12 * max(1.0, abs(du))
+    case = "overlap"
+    if at and x.get("upper_state") == "violated" and x.get("decided_by_derailment"):
+        case = "by_derailment"
+        how = (f"its violation at {_fmt_value(xu, u)} is the derailment's own (a wheel off "
+               "its rail), not its value's")
+    elif at and x.get("upper_state") == "violated":
+        case = "exceeded_at_derailment"
+        how = f"it was first exceeded in the run that derailed, at {_fmt_value(xu, u)}"
+    elif at:
+        case = "undetermined_at_derailment"
+        how = (f"at {_fmt_value(xu, u)}, the run that derailed, it is undetermined "
+               f"({x.get('reason')})")
+    else:
+        how = "its bracket overlaps the derailment's"
+    return done(case, "no_margin", f"NO MARGIN: {first_x()}, {derail()}: {name} was satisfied at "
+                f"every evaluated value at which the wheel stayed on its rail; {how}: it "
+                "flagged no danger below the derailment at this search's resolution "
+                "(narrow --tol to resolve which comes first)", at_derailment=bool(at),
+                margin_high=(du - xp) if xp is not None else None)
+
+
+def _comparison_notes(d: dict, step: float, u: str) -> list[str]:
+    """The caveats of a comparison with the derailment: first crossings at the scan's step."""
+    unit = f" {u}" if u and u != "-" else ""
+    notes = [f"how conservative each criterion was compares first crossings at the scan's "
+             f"step ({step:.6g}{unit}): a derailment in a window narrower than the step can be "
+             "missed, so a criterion called conservative is so at that resolution only; "
+             "above a first crossing the response may pass again"]
+    if len(d.get("crossings") or []) > 1:
+        notes.append(f"the derailment is not monotonic in this range: "
+                     f"{len(d['crossings'])} changes between scan points; the first "
+                     "derailment is compared")
+    return notes
 
 
 def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: str | float,
@@ -351,9 +651,18 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
     refused (:class:`BatchError`) unless ``force``; with the same options it is resumed.
     """
     known = registry.names()
-    if criterion not in ("any", DERAILED) and criterion not in known:
-        raise BatchError(f"unknown criterion '{criterion}'; one of: any, {DERAILED} (contact."
-                         f"model: climb), {', '.join(known)}")
+    criteria = [criterion] if isinstance(criterion, str) else list(criterion)
+    if not criteria:
+        raise BatchError("no criterion given: name at least one (--criterion)")
+    for c in criteria:
+        if c not in ("any", DERAILED) and c not in known:
+            raise BatchError(f"unknown criterion '{c}'; one of: any, {DERAILED} (contact."
+                             f"model: climb), {', '.join(known)}")
+    twice = sorted({c for c in criteria if criteria.count(c) > 1})
+    if twice:
+        raise BatchError(f"criterion {', '.join(twice)} given twice: name each criterion once")
+    multi = len(criteria) > 1
+    criterion = criteria[0]  # the first: its answer is also at the top level of search.json
     if scan < 2 or per_iteration < 1:
         raise BatchError("scan needs at least 2 points and per_iteration at least 1")
     a, unit = _split_unit(low)
@@ -386,6 +695,8 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
                "tolerance": tol, "unit": unit or "-", "scan": scan,
                "per_iteration": per_iteration, "max_iterations": max_iterations,
                "fixed": dict(fixed or {}), "base": base.source}
+    if multi:
+        request["criteria"] = list(criteria)
     own_exec = executor is None
     executor = InProcessExecutor() if own_exec else executor
     store = _Store(out)
@@ -446,8 +757,10 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
                  on_case=on_case)
         for v, sc in zip(values, cases, strict=True):
             status, payload = statuses[sc.case_id]
-            state = evaluation_state(payload if status == "done" else None, criterion,
-                                     None if status == "done" else (payload or {}))
+            every = {c: evaluation_state(payload if status == "done" else None, c,
+                                         None if status == "done" else (payload or {}))
+                     for c in criteria}
+            state = every[criterion]
             event = state["first_event"] or {}
             ev = {"value": v, "value_as_written": fmt(v),
                   "status": "done" if status == "done" else "failed",
@@ -461,7 +774,11 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
                   "first_event_kind": event.get("kind"), "first_event_x_m": event.get("x_m"),
                   "evaluated_from_x_m": state["evaluated_from_x_m"],
                   "evaluated_to_x_m": state["evaluated_to_x_m"],
-                  "iteration": iteration, "case_id": sc.case_id, "error": state["error"]}
+                  "iteration": iteration, "case_id": sc.case_id, "error": state["error"],
+                  "decided_by_derailment": state["decided_by_derailment"],
+                  "states": {c: {k: st[k] for k in _STATE_KEYS} | {
+                      "violated": {"violated": True, "satisfied": False}.get(st["state"])}
+                      for c, st in every.items()}}
             cache[v] = ev
             evaluations.append(ev)
         finished[0] += len(todo)
@@ -477,7 +794,8 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
             "status": "incomplete", "reason": reason + "; not an answer. Run the same "
             "'railforce critical' again with this --out to resume it",
             "error": error, "request": request, "parameter": parameter,
-            "unit": unit or "-", "criterion": criterion, "low": a, "high": b,
+            "unit": unit or "-", "criterion": criterion,
+            **({"criteria": list(criteria)} if multi else {}), "low": a, "high": b,
             "tolerance": tol, "scan": scan, "per_iteration": per_iteration, "fixed": fixed,
             "base": base.source, "started_utc": started, "updated_utc": _now(),
             "evaluated": len(evaluations), "table": SEARCH_PARTIAL_TABLE,
@@ -489,8 +807,7 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
         if own_dir:
             return
         ordered = sorted(evaluations, key=lambda e: e["value"])
-        write_file_atomic(out / SEARCH_PARTIAL_TABLE,
-                          _csv_text(list(EVALUATION_COLUMNS), ordered))
+        write_file_atomic(out / SEARCH_PARTIAL_TABLE, _table_text(criteria, ordered))
         _mark()
         _seal(out, [SEARCH_PARTIAL_TABLE, SEARCH_MANIFEST], "search")
 
@@ -513,61 +830,26 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
             _mark()
             (out / SEARCH_TABLE).unlink(missing_ok=True)  # a previous search's, or stale
             _seal(out, [SEARCH_PARTIAL_TABLE, SEARCH_MANIFEST], "search")
-        found = bracket_first_crossing(
-            lambda values, it: {v: cache[v]["state"] for v in _evaluated(values, it)},
-            a, b, tolerance=tol, scan=scan, per_iteration=per_iteration,
+        found = bracket_first_crossings(
+            lambda values, it: {v: {c: cache[v]["states"][c]["state"] for c in criteria}
+                                for v in _evaluated(values, it)},
+            a, b, criteria, tolerance=tol, scan=scan, per_iteration=per_iteration,
             max_iterations=max_iterations)
-        status, passing, violating = found.status, found.passing, found.violating
-        iterations, crossings = found.iterations, found.crossings
         ordered = sorted(evaluations, key=lambda e: e["value"])
-        counts = {st: sum(e["state"] == st for e in ordered) for st in STATES}
         u = unit or "-"
-        upper_ev = cache.get(found.upper) if found.upper is not None else None
-        passing_ev = cache.get(passing) if passing is not None else None
-        violated_values = [e["value"] for e in ordered if e["state"] == "violated"
-                           and (passing is None or e["value"] > passing)]
-        first_violated = violated_values[0] if violated_values else None
-        reason = None
-        if status == "undetermined":
-            if found.upper_state == "undetermined":
-                where = ("at the lowest value" if passing is None else
-                         f"above {_fmt_value(passing, u)} (satisfied)")
-                reason = (f"the first value that is not satisfied, "
-                          f"{_fmt_value(found.upper, u)}, {where}, is an undetermined run: "
-                          f"{upper_ev['reason'] if upper_ev else 'no verdict'}")
-                if first_violated is not None:
-                    reason += (f"; the lowest evaluated violation is at "
-                               f"{_fmt_value(first_violated, u)}")
-            else:
-                reason = (f"the bracket ({_fmt_value(passing, u)}, "
-                          f"{_fmt_value(found.upper, u)}] did not reach the tolerance "
-                          f"{_fmt_value(tol, u)} in {iterations} iterations")
+        answers = {c: _answer(c, found[c], ordered, u, tol) for c in criteria}
+        main = answers[criterion]
+        step = (b - a) / (scan - 1)
         notes = [
             "the response is not monotonic in general: the scan finds the first change "
-            f"from satisfied to not satisfied at its step ({(b - a) / (scan - 1):.6g} {unit}); "
+            f"from satisfied to not satisfied at its step ({step:.6g} {unit}); "
             "a violation narrower than the step can be missed",
             "an undetermined evaluation (a failed run, or one whose verdict cannot be given: "
             "the model left its range) is never taken as safe: it ends the satisfied stretch "
             "like a violation",
         ]
-        if len(crossings) > 1:
-            notes.append(f"the response is not monotonic in this range: {len(crossings)} "
-                         "changes between scan points; the first is bracketed")
-        if counts["undetermined"]:
-            failed = sum(e["status"] == "failed" for e in ordered)
-            notes.append(f"{counts['undetermined']} of {len(ordered)} evaluation(s) are "
-                         f"undetermined ({failed} failed; see evaluations.csv)")
-        events = [e for e in ordered if e.get("first_event") and e["state"] == "violated"]
-        if events:
-            notes.append(f"{len(events)} violated evaluation(s) left the model's range (e.g. "
-                         f"{_event_text(events[0]['first_event'])} at "
-                         f"{_fmt_value(events[0]['value'], u)}): a validity event is a "
-                         "violation, never a pass")
-        if status == "violated_at_low":
-            notes.append("the lowest scanned value already violates the criterion: the "
-                         "crossing is below the range; lower 'low'")
-        if status == "undetermined" and reason:
-            notes.append(f"undetermined: {reason}")
+        if not multi:
+            notes += main["_own_notes"]
         if resumed is not None:
             notes.append(
                 f"resumed an incomplete search in this folder (started "
@@ -579,8 +861,8 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
                 "--force: the incomplete search this folder held (" +
                 _request_text(resumed.get("request") or {}) + ") was discarded; its evaluated "
                 "cases were reused where they match")
-        validity, validity_notes = _search_validity(status, passing_ev, upper_ev, ordered, u)
-        notes += validity_notes
+        if not multi:
+            notes += main["_validity_notes"]
         before = {i.get("file"): i.get("sha256") for i in previous.get("inputs") or []
                   if isinstance(i, dict)}
         for f, item in inputs.items():
@@ -589,14 +871,27 @@ def find_critical(base: BaseCase | str | os.PathLike[str], parameter: str, low: 
             n = sum(any(i["file"] == f for i in sc.inputs) for sc in recomputed)
             notes.append(f"the {_ROLE_WORD.get(item['role'], 'input file')} {f} changed since "
                          f"the last search in this folder: {n} evaluation(s) recomputed")
-        result = SearchResult(parameter, u, criterion, a, b, tol, status, passing,
-                              violating, iterations, ordered, crossings, notes,
+        comparison = []
+        if multi and DERAILED in criteria:
+            comparison = [compare_to_derailed(answers[c], answers[DERAILED], a, b, u)
+                          for c in criteria if c != DERAILED]
+            notes += _comparison_notes(answers[DERAILED], step, u)
+        elif multi:
+            notes.append(f"no comparison: '{DERAILED}' is not among the criteria; the "
+                         "answers stand side by side (add --criterion derailed on contact."
+                         "model: climb to say how conservative each criterion was)")
+        entries = [{k: v for k, v in ans.items() if not k.startswith("_")}
+                   for ans in answers.values()]
+        result = SearchResult(parameter, u, criterion, a, b, tol, main["status"],
+                              main["passing"], main["violating"], main["iterations"], ordered,
+                              main["crossings"], notes,
                               None if own_dir else out, round(time.perf_counter() - t0, 3),
-                              upper=found.upper, upper_state=found.upper_state,
-                              reason=reason, first_violated=first_violated,
-                              validity=validity, counts=counts)
+                              upper=main["upper"], upper_state=main["upper_state"],
+                              reason=main["reason"], first_violated=main["first_violated"],
+                              validity=main["validity"], counts=main["counts"],
+                              criteria=entries, comparison=comparison)
         if not own_dir:  # the table first: a kill in between leaves search.json incomplete
-            write_file_atomic(out / SEARCH_TABLE, _csv_text(list(EVALUATION_COLUMNS), ordered))
+            write_file_atomic(out / SEARCH_TABLE, _table_text(criteria, ordered))
             write_file_atomic(out / SEARCH_MANIFEST, _json({
                 **result.to_dict(), "complete": True, "request": request,
                 "base": base.source, "fixed": fixed, "scan": scan,
