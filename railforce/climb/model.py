@@ -54,10 +54,19 @@ REC = ("active", "angle", "normal", "fy", "fz", "u", "y_wheel", "depth", "fx", "
        "spin", "a", "b", "ft", "radius")
 N_REC = len(REC)
 
-# wheel arrays (rows of Prepared.wheel)
-_W_BE, _W_SLOPE, _W_YW, _W_KW, _W_R, _W_SLOPE_P = range(6)
-# rail arrays (rows of Prepared.rail)
-_R_Z, _R_K, _R_YR = range(3)
+# wheel arrays (rows of Prepared.wheel); _W_SAG: the wheel's share of the gap search's bound
+# (:func:`gap_margins`)
+_W_BE, _W_SLOPE, _W_YW, _W_KW, _W_R, _W_SLOPE_P, _W_SAG = range(7)
+# rail arrays (rows of Prepared.rail); _R_SAG: at every GAP_STRIDE-th point, the gap's margin
+# of the stretch to the next such point (:func:`gap_margins`)
+_R_Z, _R_K, _R_YR, _R_SAG = range(4)
+#: Rows of the wheel and the rail arrays.
+N_WHEEL_ROWS, N_RAIL_ROWS = 7, 4
+#: The gap is searched on every GAP_STRIDE-th point of the rail's grid first.
+GAP_STRIDE = 8
+#: A region's load per unit of penetration is evaluated on every QUAD_STRIDE-th point of the
+#: rail's grid (and at the region's ends), linear between them.
+QUAD_STRIDE = 8
 
 
 @dataclass(frozen=True)
@@ -110,7 +119,7 @@ class Prepared:
     w0: np.ndarray         # (2,) first silhouette lateral ye [m]
     hw: float              # silhouette step [m]
     nw: np.ndarray         # (2,) points per side
-    rail: np.ndarray       # (2, 3, nu): z, k_rail, y_rail on the side's u grid
+    rail: np.ndarray       # (2, 4, nu): z, k_rail, y_rail, gap margin on the side's u grid
     u0: np.ndarray         # (2,) first u [m]
     hu: float              # grid step [m]
     nu: np.ndarray         # (2,)
@@ -174,19 +183,20 @@ def prepare(setup: ClimbSetup, contact) -> Prepared:
         z1 = s.wheel.slope(yw)
         kw = s.wheel.second(yw) / (1.0 + z1 * z1) ** 1.5
         r = s.radius - s.wheel.z(yw)
-        wheels.append(np.vstack([be, slope_e, yw, kw, r, z1]))
+        rail_margin, wheel_margin = gap_margins(s.zr, ye, be, s.datum, hu, len(s.u))
+        wheels.append(np.vstack([be, slope_e, yw, kw, r, z1, wheel_margin]))
         w0.append(ye[0])
         nw.append(len(ye))
         yr = np.interp(s.u, s.ur_fine, s.yr_fine)
         zr1 = s.rail.slope(yr)
         kr = -s.rail.second(yr) / (1.0 + zr1 * zr1) ** 1.5
-        rails.append(np.vstack([s.zr, kr, yr]))
+        rails.append(np.vstack([s.zr, kr, yr, rail_margin]))
         u0.append(s.u[0])
         nu.append(len(s.u))
         tips.append((ye[0], be[0]))
     nwm, num = max(nw), max(nu)
-    wheel = np.full((2, 6, nwm), np.nan)
-    rail = np.full((2, 3, num), np.nan)
+    wheel = np.full((2, N_WHEEL_ROWS, nwm), np.nan)
+    rail = np.full((2, N_RAIL_ROWS, num), np.nan)
     for k in range(2):
         wheel[k, :, :nw[k]] = wheels[k]
         rail[k, :, :nu[k]] = rails[k]
@@ -199,6 +209,63 @@ def prepare(setup: ClimbSetup, contact) -> Prepared:
         hertz=_hertz_table(st.young, st.poisson, extend=st.kalker_extend),
         params=_params(st, yaw), setup=st,
         sides=sides, yaw=yaw)
+
+
+def _sag(z: np.ndarray, n: int) -> np.ndarray:
+    """For every stretch ``z[a:a+n+1]`` the largest height of ``z`` above the stretch's chord
+    (0 where ``z`` is below it)."""
+    if len(z) < n + 1:
+        n = len(z) - 1
+    if n < 2:
+        return np.zeros(max(1, len(z) - 1))
+    win = np.lib.stride_tricks.sliding_window_view(z, n + 1)
+    t = np.linspace(0.0, 1.0, n + 1)
+    chord = win[:, :1] + (win[:, -1:] - win[:, :1]) * t
+    return np.maximum(0.0, np.max(win - chord, axis=1))
+
+
+#: The roll up to which :func:`gap_margins`' bound holds [rad]; a wheelset rolled further
+#: (it has long left its rails) is searched point by point.
+MARGIN_ROLL = 0.1
+
+
+def gap_margins(zr: np.ndarray, ye: np.ndarray, be: np.ndarray, datum: float, hu: float,
+                nu: int) -> tuple[np.ndarray, np.ndarray]:
+    """The gap search's bound (:func:`wheel_forces`): the depth by which the gap between two
+    points ``GAP_STRIDE`` apart on the rail's grid can lie below the smaller of its two
+    values, as the rail's share (row ``_R_SAG`` of the rail's array, at every
+    ``GAP_STRIDE``-th point ``a`` for the stretch to the next: the rail's largest height
+    above the stretch's chord, exact on its grid, plus 5 um) and the wheel's (row ``_W_SAG``
+    of the wheel's, per silhouette point: a function whose slope ranges over ``[s0, s1]`` on
+    a stretch of width ``H`` lies at most ``H (s1 - s0) / 4`` below its chord there; the
+    slope range of the silhouette's height in the rail's lateral, within ``1.5 H`` of the
+    point, for the rolls -MARGIN_ROLL, 0 and MARGIN_ROLL; taken twice). A stretch whose two
+    end values are both above the sum of the two has no penetration."""
+    n = GAP_STRIDE
+    h = n * hu
+    starts = np.arange(0, nu - 1, n)
+    rail = np.array([float(np.max(_sag(zr[a:min(a + n, nu - 1) + 1], n), initial=0.0))
+                     for a in starts])
+    rail_row = np.full(nu, np.nan)
+    rail_row[starts] = rail + 5e-6
+    wheel_row = np.zeros(len(be))
+    ok = np.flatnonzero(np.isfinite(be))
+    if len(ok) > 2:
+        yy, bb = datum + ye[ok], be[ok]
+        step = float(ye[1] - ye[0])
+        half = max(1, int(math.ceil(1.5 * h / step)))
+        for ps in (-MARGIN_ROLL, 0.0, MARGIN_ROLL):
+            u = yy * math.cos(ps) - bb * math.sin(ps)
+            zw = yy * math.sin(ps) + bb * math.cos(ps)
+            du = np.diff(u)
+            slope = np.diff(zw) / np.where(du != 0.0, du, np.nan)
+            slope = np.concatenate([slope, slope[-1:]])
+            slope = np.where(np.isfinite(slope), slope, 0.0)
+            pad_hi = np.pad(slope, half, mode="edge")
+            win = np.lib.stride_tricks.sliding_window_view(pad_hi, 2 * half + 1)
+            rng = win.max(axis=1) - win.min(axis=1)
+            wheel_row[ok] = np.maximum(wheel_row[ok], 2.0 * h * rng / 4.0)
+    return rail_row, wheel_row
 
 
 def _params(st: ClimbSetup, yaw: float) -> np.ndarray:
@@ -259,23 +326,6 @@ def _hz(hz, row, i, f):
 
 
 @jit
-def _wheel_at(W, side, w0, hw, nw, datum, r0, sgn, y, phi, u):
-    """Silhouette lateral ``ye`` of the wheel's point above ``u`` and its height relative to
-    the axle's centre (NaN outside the silhouette); as profile_geometry's wheel_height."""
-    ps = sgn * phi
-    c = math.cos(ps)
-    s = math.sin(ps)
-    sy = sgn * y
-    ye = (u - sy - r0 * s) / c - datum
-    b = _lin(W[side], _W_BE, w0, hw, nw, ye)
-    ye = (u - sy + b * s) / c - datum
-    if ye < w0 or ye > w0 + hw * (nw - 1):
-        return ye, math.nan
-    b = _lin(W[side], _W_BE, w0, hw, nw, ye)
-    return ye, (datum + ye) * s + b * c
-
-
-@jit
 def creep_polach(xi, eta, spin, normal, mu, a, b, f11, f22, f23):
     """Creep forces (F_x, F_y) of one contact by Polach's method (O. Polach, A fast wheel-rail
     forces calculation computer code, Vehicle System Dynamics 33 suppl., 1999, 728-739), in
@@ -331,6 +381,104 @@ def side_contact(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
 
 
 @jit
+def _silhouette(Wk, w0, hw, nw, datum, r0, sy, c, s, u):
+    """The wheel's silhouette point above the rail's lateral ``u`` for the wheel's lateral
+    place ``sy`` (signed for its side) and roll ``cos, sin = c, s``: its silhouette lateral
+    ``ye``, the grid cell ``(k, f)`` of ``ye`` (index and fraction, for every row of
+    ``Wk``) and its height relative to the axle's centre (NaN outside the silhouette; as
+    profile_geometry's wheel_height)."""
+    ye = (u - sy - r0 * s) / c - datum
+    b = _lin(Wk, _W_BE, w0, hw, nw, ye)
+    ye = (u - sy + b * s) / c - datum
+    t = (ye - w0) / hw
+    if not (t >= 0.0 and t <= nw - 1):
+        return ye, 0, 0.0, math.nan
+    k = int(t)
+    if k > nw - 2:
+        k = nw - 2
+    f = t - k
+    b = Wk[_W_BE, k] * (1.0 - f) + Wk[_W_BE, k + 1] * f
+    return ye, k, f, (datum + ye) * s + b * c
+
+
+@jit
+def _row(Wk, row, k, f):
+    return Wk[row, k] * (1.0 - f) + Wk[row, k + 1] * f
+
+
+@jit
+def _edge_share(p_end, g_out):
+    """The share of a grid step beyond a region's end point (penetration ``p_end`` > 0) up to
+    where the linear gap reaches zero, its next point's gap being ``g_out`` (>= 0; inf: the
+    silhouette ends there, no share)."""
+    if not g_out < math.inf:
+        return 0.0
+    return p_end / (p_end + g_out)
+
+
+@jit
+def _next_node(m, j):
+    """The node of a region's quadrature after grid point ``m`` (the next multiple of
+    QUAD_STRIDE, or the region's end ``j``)."""
+    n = (m // QUAD_STRIDE + 1) * QUAD_STRIDE
+    return j if n > j else n
+
+
+@jit
+def _strip(Wk, Rk, w0, hw, nw, datum, r0, sy, cph, sph, sps, sgn, hz, u0, hu, m, sl, yd, zd,
+           wx, wy, wz, ryd, rzd, chi):
+    """The line load of :func:`wheel_forces` at the rail's grid point ``m`` per unit of
+    vertical penetration and grid step weight: ``(f_y, f_z, m_x, m_y, m_z, |f|, |f| u,
+    |f| A, |f| B, e)``, the normal force's components (track axes) and moments about the
+    wheelset's centre, its magnitude and its products with the lateral ``u`` and Hertz's
+    curvatures ``A, B`` (for the region's load centre and ellipse), ``e`` the elastic energy
+    per p^2.
+
+    The strip's stiffness: Hertz's N = K d_n^1.5 along the normal d_n = d cos(delta),
+    K = (d1 A^(1/3))^-1.5 (``d1`` from the Hertz table at rho = B / A), is what a line load
+    q = 2 c p over the gap's curvature 2 B / cos^3(delta) gives, c = (3/8) cos(delta) K
+    sqrt(2 B / A) / sqrt(2) in the vertical; times ``1 + chi`` (rate of approach), Hunt and
+    Crossley's damping, and not below zero."""
+    u = u0 + m * hu
+    ye, kk, ff, zw = _silhouette(Wk, w0, hw, nw, datum, r0, sy, cph, sps, u)
+    slope_e = _row(Wk, _W_SLOPE, kk, ff)
+    kw = _row(Wk, _W_KW, kk, ff)
+    rr = _row(Wk, _W_R, kk, ff)
+    kr = Rk[_R_K, m]
+    # the contact angle delta = delta_w + sgn phi, delta_w = atan(slope_e)
+    cdw = 1.0 / math.sqrt(1.0 + slope_e * slope_e)
+    sdw = slope_e * cdw
+    cd = cdw * cph - sdw * sps
+    sd = sdw * cph + cdw * sps
+    A = cdw / (2.0 * rr)
+    B = 0.5 * (kw + kr)
+    if B < 1e-3 * A:
+        B = 1e-3 * A
+    rho = B / A
+    hi, hf = _hertz_row(hz, math.log(rho))
+    d1 = _hz(hz, 3, hi, hf)
+    c = 0.375 * cd * math.sqrt(rho) / (d1 * math.sqrt(d1))
+    # the wheel's point above u, relative to the centre, and its velocity
+    be = _row(Wk, _W_BE, kk, ff)
+    yw = _row(Wk, _W_YW, kk, ff)
+    slope_p = _row(Wk, _W_SLOPE_P, kk, ff)
+    xc = sgn * sl * (rr * slope_p - (datum + yw))
+    py0 = sgn * (datum + ye)
+    py = py0 * cph - be * sph
+    pz = py0 * sph + be * cph
+    vy = yd + (wz * xc - wx * pz)
+    vz = zd + (wx * py - wy * xc)
+    ny, nz = -sgn * sd, cd
+    rate = -((vy - ryd) * ny + (vz - rzd) * nz)
+    f = 2.0 * c * hu / cd * (1.0 + chi * rate)
+    if f < 0.0:
+        f = 0.0
+    fy = f * ny
+    fz = f * nz
+    return (fy, fz, py * fz - pz * fy, -xc * fz, xc * fy, f, f * u, f * A, f * B, c * hu)
+
+
+@jit
 def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_radius, hz,
                  prm, side, yaw, lead_yaw, y, z, phi, om, yd, zd, phid, psid, ryd, rzd, gbuf,
                  rec):
@@ -348,7 +496,14 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
     the moving wheelset (``v eta'``), which the normal damping's rate of approach takes off.
     Returns ``(F_y, F_z, M_x, M_y, M_z, elastic energy)``
     on the wheelset: forces in track axes, moments about its centre; fills ``rec``
-    (MAX_POINTS x N_REC) with its contact regions (the deepest MAX_POINTS)."""
+    (MAX_POINTS x N_REC) with its contact regions (the deepest MAX_POINTS).
+
+    A region is a run of penetrating grid points; its line load is integrated over the linear
+    interpolant of the penetration between the grid points, to where it reaches zero beyond
+    the end points (:func:`_edge_share`), so that a grid point entering or leaving the region
+    changes the force continuously (docs/climb.md section 3). The gap is searched on every
+    ``GAP_STRIDE``-th grid point first; a stretch between two of them is searched point by
+    point only where the gap could be below zero there (:func:`gap_bound`)."""
     sgn = 1.0 if side == 0 else -1.0
     w0 = P_w0[side]
     nw = P_nw[side]
@@ -357,20 +512,52 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
     datum = P_datum[side]
     r0 = P_radius[side]
     Wk = P_wheel[side]
+    Rk = P_rail[side]
     for k in range(rec.shape[0]):
         for j in range(rec.shape[1]):
             rec[k, j] = 0.0
-    for i in range(nu):
+    cph, sph = math.cos(phi), math.sin(phi)
+    sps = sgn * sph        # sin of the wheel's roll, signed for its side (cos: cph)
+    sy = sgn * y
+    # the gap on the rail's grid: every GAP_STRIDE-th point, then point by point between two
+    # of them where it may be below zero (the bound: gap_margins' rows _R_SAG and _W_SAG)
+    exact = abs(phi) > MARGIN_ROLL
+    last = -1
+    w_last = 0.0
+    i = 0
+    while True:
         u = u0 + i * hu
-        ye, zw = _wheel_at(P_wheel, side, w0, hw, nw, datum, r0, sgn, y, phi, u)
-        if math.isnan(zw):
-            gbuf[i] = math.inf
-        else:
-            gbuf[i] = zw + z - P_rail[side, _R_Z, i]
+        ye, kk, ff, zw = _silhouette(Wk, w0, hw, nw, datum, r0, sy, cph, sps, u)
+        g = math.inf if math.isnan(zw) else zw + z - Rk[_R_Z, i]
+        w_i = 0.0 if math.isnan(zw) else Wk[_W_SAG, kk]
+        gbuf[i] = g
+        if last >= 0:
+            ga = gbuf[last]
+            a_in = ga < math.inf
+            b_in = g < math.inf
+            low = ga if ga < g else g
+            bound = Rk[_R_SAG, last] + (w_last if w_last > w_i else w_i)
+            if a_in and b_in and low >= bound and not exact:
+                for m in range(last + 1, i):   # no penetration between them
+                    gbuf[m] = low
+            elif not (a_in or b_in):           # both outside the silhouette: all between
+                for m in range(last + 1, i):
+                    gbuf[m] = math.inf
+            else:
+                for m in range(last + 1, i):
+                    um = u0 + m * hu
+                    ye, kk, ff, zw = _silhouette(Wk, w0, hw, nw, datum, r0, sy, cph, sps, um)
+                    gbuf[m] = math.inf if math.isnan(zw) else zw + z - Rk[_R_Z, m]
+        if i == nu - 1:
+            break
+        last = i
+        w_last = w_i
+        i += GAP_STRIDE
+        if i > nu - 1:
+            i = nu - 1
     v = prm[3]
     cy, sy_ = math.cos(yaw), math.sin(yaw)
     sl = math.sin(lead_yaw)
-    cph, sph = math.cos(phi), math.sin(phi)
     # angular velocity: roll rate about x, spin about the axle e_a = Rx(phi) Rz(yaw) e_y
     eax, eay, eaz = -sy_, cy * cph, cy * sph
     wx = phid + om * eax
@@ -393,7 +580,12 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
         while j + 1 < nu and gbuf[j + 1] < 0.0:
             j += 1
         # the region i..j: a line load on the rail's grid, q = 2 c p (vertical), with c from
-        # Hertz's stiffness of the local curvatures (a parabolic gap gives Hertz's N(d))
+        # Hertz's stiffness of the local curvatures (a parabolic gap gives Hertz's N(d)),
+        # integrated over the linear interpolant of p to its zeros beyond i and j; the load
+        # per unit of p (the strip's stiffness, direction, lever arms, damping) at every
+        # GAP_STRIDE-th grid point and at i and j (:func:`_strip`), linear between them
+        e_lo = _edge_share(-gbuf[i], gbuf[i - 1]) if i > 0 else 0.0
+        e_hi = _edge_share(-gbuf[j], gbuf[j + 1]) if j + 1 < nu else 0.0
         sw = 0.0
         s_fy = 0.0
         s_fz = 0.0
@@ -401,64 +593,78 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
         s_my = 0.0
         s_mz = 0.0
         s_u = 0.0
-        s_d = 0.0
         s_a = 0.0
         s_b = 0.0
         pmax = 0.0
-        for m in range(i, j + 1):
-            p = -gbuf[m]
-            u = u0 + m * hu
-            ye, zw = _wheel_at(P_wheel, side, w0, hw, nw, datum, r0, sgn, y, phi, u)
-            slope_e = _lin(Wk, _W_SLOPE, w0, hw, nw, ye)
-            kw = _lin(Wk, _W_KW, w0, hw, nw, ye)
-            rr = _lin(Wk, _W_R, w0, hw, nw, ye)
-            kr = P_rail[side, _R_K, m]
-            delta_w = math.atan(slope_e)
-            delta = delta_w + sgn * phi
-            cd = math.cos(delta)
-            A = math.cos(delta_w) / (2.0 * rr)
-            B = 0.5 * (kw + kr)
-            if B < 1e-3 * A:
-                B = 1e-3 * A
-            hi, hf = _hertz_row(hz, math.log(B / A))
-            d1 = _hz(hz, 3, hi, hf)
-            kv = (cd / (d1 * A ** (1.0 / 3.0))) ** 1.5 * cd   # vertical: K d^1.5
-            kappa = 2.0 * B / (cd * cd * cd)                  # the gap's curvature
-            c = 3.0 * kv * math.sqrt(kappa) / (8.0 * math.sqrt(2.0))
-            w = 1.0 if (m > i and m < j) else 0.5             # trapezoid
-            qv = 2.0 * c * p * hu * w                          # vertical force of the strip
-            energy += c * p * p * hu * w
-            # the wheel's point above u, relative to the centre, and its velocity
-            be = _lin(Wk, _W_BE, w0, hw, nw, ye)
-            yw = _lin(Wk, _W_YW, w0, hw, nw, ye)
-            slope_p = _lin(Wk, _W_SLOPE_P, w0, hw, nw, ye)
-            xc = sgn * sl * (rr * slope_p - (datum + yw))
-            py0 = sgn * (datum + ye)
-            py = py0 * cph - be * sph
-            pz = py0 * sph + be * cph
-            vy = yd + (wz * xc - wx * pz)
-            vz = zd + (wx * py - wy * xc)
-            sd = math.sin(delta)
-            ny, nz = -sgn * sd, cd
-            rate = -((vy - ryd) * ny + (vz - rzd) * nz)
-            qn = qv / cd * (1.0 + prm[11] * rate)
-            if qn < 0.0:
-                qn = 0.0
-            fy = qn * ny
-            fz = qn * nz
-            s_fy += fy
-            s_fz += fz
-            s_mx += py * fz - pz * fy
-            s_my += -xc * fz
-            s_mz += xc * fy
-            sw += qn
-            s_u += qn * u
-            s_d += qn * delta
-            s_a += qn * A
-            s_b += qn * B
-            if p > pmax:
-                pmax = p
-        energy_reg = 0.0
+        # nodes: i, the multiples of QUAD_STRIDE inside, j; on each piece between two nodes
+        # the load per unit of p is the quadratic through its two ends and the next node
+        # (the last piece: the node before it), linear on a region of two nodes
+        sa = i
+        qa = _strip(Wk, Rk, w0, hw, nw, datum, r0, sy, cph, sph, sps, sgn, hz, u0, hu, sa,
+                    sl, yd, zd, wx, wy, wz, ryd, rzd, prm[11])
+        sb = _next_node(sa, j)
+        qb = qa
+        if sb > sa:
+            qb = _strip(Wk, Rk, w0, hw, nw, datum, r0, sy, cph, sph, sps, sgn, hz, u0, hu,
+                        sb, sl, yd, zd, wx, wy, wz, ryd, rzd, prm[11])
+        sp = -1          # the node before sa (none yet)
+        qp = qa
+        while True:
+            sc = -1
+            qc = qa
+            if sb < j:
+                sc = _next_node(sb, j)
+                qc = _strip(Wk, Rk, w0, hw, nw, datum, r0, sy, cph, sph, sps, sgn, hz, u0,
+                            hu, sc, sl, yd, zd, wx, wy, wz, ryd, rzd, prm[11])
+            # the third node of this piece's quadratic: the next one, else the one before
+            s3 = sc if sc >= 0 else sp
+            q3 = qc if sc >= 0 else qp
+            end = sb + 1 if sb == j else sb
+            pa = pb = p3 = 0.0
+            ea = eb = e3 = 0.0
+            for m in range(sa, end):
+                p = -gbuf[m]
+                if i == j:
+                    w = 0.5 * (e_lo + e_hi)
+                elif m == i:
+                    w = 0.5 * (1.0 + e_lo)
+                elif m == j:
+                    w = 0.5 * (1.0 + e_hi)
+                else:
+                    w = 1.0
+                if sb == sa:
+                    la, lb, l3 = 1.0, 0.0, 0.0
+                elif s3 < 0:
+                    lb = (m - sa) / (sb - sa)
+                    la, l3 = 1.0 - lb, 0.0
+                else:
+                    la = (m - sb) * (m - s3) / ((sa - sb) * (sa - s3))
+                    lb = (m - sa) * (m - s3) / ((sb - sa) * (sb - s3))
+                    l3 = (m - sa) * (m - sb) / ((s3 - sa) * (s3 - sb))
+                wp = w * p
+                pa += wp * la
+                pb += wp * lb
+                p3 += wp * l3
+                ea += wp * p * la
+                eb += wp * p * lb
+                e3 += wp * p * l3
+                if p > pmax:
+                    pmax = p
+            s_fy += qa[0] * pa + qb[0] * pb + q3[0] * p3
+            s_fz += qa[1] * pa + qb[1] * pb + q3[1] * p3
+            s_mx += qa[2] * pa + qb[2] * pb + q3[2] * p3
+            s_my += qa[3] * pa + qb[3] * pb + q3[3] * p3
+            s_mz += qa[4] * pa + qb[4] * pb + q3[4] * p3
+            sw += qa[5] * pa + qb[5] * pb + q3[5] * p3
+            s_u += qa[6] * pa + qb[6] * pb + q3[6] * p3
+            s_a += qa[7] * pa + qb[7] * pb + q3[7] * p3
+            s_b += qa[8] * pa + qb[8] * pb + q3[8] * p3
+            energy += qa[9] * ea + qb[9] * eb + q3[9] * e3
+            if sb >= j:
+                break
+            sp, qp = sa, qa
+            sa, qa = sb, qb
+            sb, qb = sc, qc
         n_tot = sw
         Fy = s_fy
         Fz = s_fz
@@ -477,17 +683,18 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
         delta = 0.0
         yw = 0.0
         if n_tot > 0.0:
-            # creep at the region's load centre, Kalker + Polach on its Hertz ellipse
+            # creep at the region's load centre, Kalker + Polach on its Hertz ellipse; the
+            # region's contact angle: its resultant normal force's
             uc = s_u / n_tot
-            delta = s_d / n_tot
+            delta = math.atan2(-sgn * s_fy, s_fz)
             A = s_a / n_tot
             B = s_b / n_tot
-            ye, zw = _wheel_at(P_wheel, side, w0, hw, nw, datum, r0, sgn, y, phi, uc)
-            be = _lin(Wk, _W_BE, w0, hw, nw, ye)
-            yw = _lin(Wk, _W_YW, w0, hw, nw, ye)
-            rr = _lin(Wk, _W_R, w0, hw, nw, ye)
+            ye, kk, ff, zw = _silhouette(Wk, w0, hw, nw, datum, r0, sy, cph, sps, uc)
+            be = _row(Wk, _W_BE, kk, ff)
+            yw = _row(Wk, _W_YW, kk, ff)
+            rr = _row(Wk, _W_R, kk, ff)
             rrc = rr
-            slope_p = _lin(Wk, _W_SLOPE_P, w0, hw, nw, ye)
+            slope_p = _row(Wk, _W_SLOPE_P, kk, ff)
             xc = sgn * sl * (rr * slope_p - (datum + yw))
             py0 = sgn * (datum + ye)
             px = xc
@@ -525,7 +732,6 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
                 Mx += py * cfz - pz * cfy
                 My += pz * fx - px * cfz
                 Mz += px * cfy - py * fx
-        energy += energy_reg
         fy_t += Fy
         fz_t += Fz
         mx_t += Mx

@@ -43,7 +43,9 @@ import numpy as np
 from railforce._jit import jit
 from railforce.climb.model import (
     MAX_POINTS,
+    N_RAIL_ROWS,
     N_REC,
+    N_WHEEL_ROWS,
     ClimbSetup,
     flange_tip_height,
     prepare,
@@ -365,8 +367,8 @@ def climb_arrays(cases, vehicles) -> ClimbArrays | None:
     nu = max(r[1].shape[2] for r in rows)
     nh = max(r[4].shape[1] for r in rows)
     k = len(rows)
-    wheel = np.full((k, 2, 6, nw), np.nan)
-    rail = np.full((k, 2, 3, nu), np.nan)
+    wheel = np.full((k, 2, N_WHEEL_ROWS, nw), np.nan)
+    rail = np.full((k, 2, N_RAIL_ROWS, nu), np.nan)
     hertz = np.zeros((k, 7, nh))
     for j, (w, r, _, _, h) in enumerate(rows):
         wheel[j, :, :, :w.shape[2]] = w

@@ -26,7 +26,7 @@ from collections import namedtuple
 import numpy as np
 
 from railforce._jit import jit, jit_leaf
-from railforce.climb.model import MAX_POINTS, N_REC
+from railforce.climb.model import MAX_POINTS, N_RAIL_ROWS, N_REC, N_WHEEL_ROWS
 from railforce.climb.vehicle import N_META, N_PRM, wheelset_climb
 from railforce.contact.tables import TABLE_FIELDS
 from railforce.contact.wheel import (
@@ -380,15 +380,16 @@ def _remember(wm, t, s):
 @jit_leaf
 def climb_pair(clf, cli, cs):
     """The climb contact's arrays of wheel-rail pair ``cs`` from Packed's ``clf``/``cli``:
-    wheel (2, 6, nw), rail (2, 3, nu), meta (N_META, 2), sizes (2, 2), hertz (7, nh), as in
-    :class:`railforce.climb.vehicle.ClimbArrays` (views of Packed's arrays, which its caller
-    keeps alive: no array is created)."""
+    wheel (2, N_WHEEL_ROWS, nw), rail (2, N_RAIL_ROWS, nu), meta (N_META, 2), sizes (2, 2),
+    hertz (7, nh), as in :class:`railforce.climb.vehicle.ClimbArrays` (views of Packed's
+    arrays, which its caller keeps alive: no array is created)."""
     k, nw, nu, nh = cli[0], cli[1], cli[2], cli[3]
-    o_r = k * 12 * nw
-    o_m = o_r + k * 6 * nu
+    sw, sr = 2 * N_WHEEL_ROWS * nw, 2 * N_RAIL_ROWS * nu
+    o_r = k * sw
+    o_m = o_r + k * sr
     o_h = o_m + k * 2 * N_META
-    return (clf[cs * 12 * nw:(cs + 1) * 12 * nw].reshape((2, 6, nw)),
-            clf[o_r + cs * 6 * nu:o_r + (cs + 1) * 6 * nu].reshape((2, 3, nu)),
+    return (clf[cs * sw:(cs + 1) * sw].reshape((2, N_WHEEL_ROWS, nw)),
+            clf[o_r + cs * sr:o_r + (cs + 1) * sr].reshape((2, N_RAIL_ROWS, nu)),
             clf[o_m + cs * 2 * N_META:o_m + (cs + 1) * 2 * N_META].reshape((N_META, 2)),
             cli[4 + cs * 4:8 + cs * 4].reshape((2, 2)),
             clf[o_h + cs * 7 * nh:o_h + (cs + 1) * 7 * nh].reshape((7, nh)))
