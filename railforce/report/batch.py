@@ -39,9 +39,11 @@ from railforce.report.simulate import (
     _wheelset_label,
     compact_json,
     criterion_value,
+    source_text,
 )
 
 TABLE = "results.csv"           #: railforce.batch.TABLE
+DERAILED = "derailed"           #: railforce.batch.states.DERAILED (contact.model: climb)
 CASES = "cases"                 #: railforce.batch.CASES
 # the criterion kinds, their order, units and comparisons: railforce.criteria.registry
 #: sweep figures: name -> (wheelset column of results.csv, caption key, axis key)
@@ -1077,6 +1079,125 @@ def build_context(folder: str | Path, lang: Lang, *, command: str, report_date,
 
 
 # -- the search report ---------------------------------------------------------------------
+def _crit_label(kind: str, lang: Lang) -> str:
+    """A searched criterion's label: ``any``, ``derailed`` or a kind of the table."""
+    if kind == "any":
+        return lang.t("crit_any")
+    if kind == DERAILED:
+        return lang.t("cmp_derailed_label")
+    return _kind_label(kind, lang)
+
+
+def _sources_of(kind: str, summary: dict, lang: Lang) -> str:
+    """The sources of a criterion kind as the simulate report lists them (``[U]``:
+    unconfirmed): those of the case (its summary.json, which holds a limit the case set),
+    else the table's."""
+    if kind == DERAILED:
+        return lang.t("cmp_derailed_source")
+    if kind == "any":
+        return "–"
+    for c in summary.get("criteria_all") or summary.get("criteria") or []:
+        if isinstance(c, dict) and str(c.get("name", "")).split(".")[0] == kind and \
+                c.get("source"):
+            return "; ".join(source_text(x) + ("" if x.get("confirmed") else " [U]")
+                             for x in c["source"] if isinstance(x, dict))
+    crit = registry.by_name(kind)
+    if crit is None:
+        return "–"
+    return "; ".join(source_text({"standard": x.standard, "edition": x.edition})
+                     + ("" if x.confirmed else " [U]") for x in crit.sources)
+
+
+#: the verdict of each comparison: its word and the cell's class
+_CMP_STATE = {"conservative": "pass", "no_margin": "fail", "not_conservative": "fail",
+              "undetermined": "undetermined"}
+
+
+def _conservative_section(data: dict, answers: list[dict], evaluations: list[dict],
+                          summary: dict, L: Lang, q, step: float | None) -> dict:
+    """Section "How conservative each criterion was": per criterion its first exceedance
+    against the derailment (search.json ``comparison``), in the report's language, with the
+    criterion's sources, the caveats of first crossings at the scan's step."""
+    t = L.t
+    low, high = data.get("low"), data.get("high")
+    by_kind = {str(a.get("criterion")): a for a in answers}
+    comp = {str(c.get("criterion")): c for c in data.get("comparison") or []
+            if isinstance(c, dict)}
+    d = by_kind.get(DERAILED)
+
+    def span(a: dict | None) -> str:
+        if a is None:
+            return "–"
+        status = a.get("status")
+        if status == "violated_at_low":
+            return f"≤ {q(a.get('upper'))}"  # the same in both languages
+        if status == "not_violated":
+            return t("cmp_none_up_to", high=q(high))
+        if _num(a.get("passing")) is not None and _num(a.get("upper")) is not None:
+            return f"{q(a.get('passing'))} … {q(a.get('upper'))}"
+        return "–"
+
+    def reason(text: Any) -> str:
+        return first_reason(text or t("b_reason_unknown"), "search.json", L)
+
+    rows = []
+    for a in answers:
+        kind = str(a.get("criterion"))
+        label = _crit_label(kind, L)
+        if kind == DERAILED:
+            rows.append({"kind": kind, "criterion": label, "first": span(a),
+                         "derailed": span(a), "margin": "–", "verdict": t("cmp_reference"),
+                         "state": "reference", "sources": _sources_of(kind, summary, L),
+                         "text": ""})
+            continue
+        c = comp.get(kind)
+        if c is None:  # no derailed criterion searched: the answers side by side
+            rows.append({"kind": kind, "criterion": label, "first": span(a), "derailed": "–",
+                         "margin": "–", "verdict": "–", "state": "undetermined",
+                         "sources": _sources_of(kind, summary, L), "text": ""})
+            continue
+        m, m_low, pct = _num(c.get("margin")), _num(c.get("margin_low")), c.get(
+            "margin_percent")
+        pct_text = L.pct(pct / 100, 0) if _num(pct) is not None else "–"
+        if m is not None:
+            margin = f"{q(m)} ({pct_text})"
+        elif m_low is not None:
+            margin = t("cmp_at_least", m=q(m_low)) + f" ({pct_text})"
+        else:
+            margin = "–"
+        values = {"criterion": label, "x": span(a), "d": span(d), "m": q(m if m is not None
+                                                                         else m_low),
+                  "pct": pct_text, "lo": q(c.get("margin_low")), "hi": q(c.get("margin_high")),
+                  "low": q(low), "high": q(high), "u": q(c.get("criterion_upper")),
+                  "reason": reason(c.get("reason") or a.get("reason"))}
+        case = str(c.get("case") or "")
+        key = f"cmp_{case}" if f"cmp_{case}" in TEXTS else None
+        text = t(key, **values) if key else str(c.get("text") or "")
+        rows.append({"kind": kind, "criterion": label, "first": span(a), "derailed": span(d),
+                     "margin": margin, "verdict": t(f"cmp_{c.get('status')}")
+                     if f"cmp_{c.get('status')}" in TEXTS else str(c.get("status")),
+                     "state": _CMP_STATE.get(str(c.get("status")), "undetermined"),
+                     "sources": _sources_of(kind, summary, L), "text": text})
+    lines = []
+    if d is None:
+        lines.append(t("cmp_no_derailed"))
+    else:
+        lines.append(t("cmp_intro"))
+        if _num(step) is not None:
+            lines.append(t("cmp_caveat", step=q(step), tol=q(data.get("tolerance"))))
+        if len(d.get("crossings") or []) > 1:
+            lines.append(t("cmp_not_monotonic", n=L.num(len(d["crossings"]), 0)))
+    answers_text = []
+    for a in answers:
+        status = a.get("status")
+        key = {"bracketed": "cmp_ans_bracketed", "not_violated": "cmp_ans_not_violated",
+               "violated_at_low": "cmp_ans_at_low"}.get(str(status), "cmp_ans_undetermined")
+        answers_text.append(t(key, criterion=_crit_label(str(a.get("criterion")), L),
+                              x=span(a), low=q(low), high=q(high),
+                              reason=reason(a.get("reason"))))
+    return {"title": t("cmp_sec"), "rows": rows, "lines": lines, "answers": answers_text,
+            "loud": [r["text"] for r in rows if r["state"] == "fail" and r["text"]]}
+
 
 def _evaluation_state(e: dict) -> tuple[str, str | None]:
     """The state of one evaluation of a search and its reason: its ``state`` (search.json
@@ -1105,7 +1226,9 @@ def build_search_context(folder: str | Path, lang: Lang, *, command: str, report
     def q(v: Any) -> str:
         return quantity(_num(v), unit, L) if _num(v) is not None else "–"
 
-    crit_label = t("crit_any") if criterion == "any" else _kind_label(criterion, L)
+    crit_label = _crit_label(criterion, L)
+    answers = [a for a in data.get("criteria") or [] if isinstance(a, dict)]
+    several = len(answers) > 1
     p_title = parameter_title(parameter, None, L)
     evaluations = sorted((e for e in data.get("evaluations") or [] if isinstance(e, dict)),
                          key=lambda e: _num(e.get("value")) or 0.0)
@@ -1113,7 +1236,8 @@ def build_search_context(folder: str | Path, lang: Lang, *, command: str, report
                                 if e.get("status") == "done") if s), None) or {}
     case_info = summary.get("case", {}) or {}
     title = {
-        "case": t("sr_title", parameter=p_title, criterion=crit_label),
+        "case": t("sr_title", parameter=p_title, criterion=crit_label if not several else
+                  "; ".join(_crit_label(str(a.get("criterion")), L) for a in answers)),
         "investigator": case_info.get("investigator") or t("not_stated"),
         "date": L.date(report_date),
         "version": f"{data.get('railforce_version', '?')} / {railforce.__version__}",
@@ -1178,6 +1302,8 @@ def build_search_context(folder: str | Path, lang: Lang, *, command: str, report
                           passing=q(passing), violating=q(upper), tol=q(tol)), "undetermined"
     else:
         answer, state = t("sr_undetermined_failed"), "undetermined"
+    if several:  # the top level is the first criterion's answer: say whose
+        answer = f"{crit_label}: {answer}"
     scan = int(_num(data.get("scan")) or 0)
     step = ((float(high) - float(low)) / (scan - 1) if scan > 1 and _num(low) is not None
             and _num(high) is not None else None)
@@ -1329,7 +1455,9 @@ def build_search_context(folder: str | Path, lang: Lang, *, command: str, report
     if _num(tol) is not None:
         search_cmd += ["--tol", raw(tol)]
     search_cmd += ["--scan", str(scan), "--per-iteration",
-                   str(int(_num(data.get("per_iteration")) or 3)), "--criterion", criterion]
+                   str(int(_num(data.get("per_iteration")) or 3))]
+    for name in ([str(a.get("criterion")) for a in answers] if several else [criterion]):
+        search_cmd += ["--criterion", name]
     for k, v in fixed.items():
         search_cmd += ["--set", f"{k}={v}"]
     search_cmd += ["--out", str(folder)]
@@ -1337,7 +1465,26 @@ def build_search_context(folder: str | Path, lang: Lang, *, command: str, report
                 "notes": cut_list([str(n) for n in data.get("notes") or []], "search.json", L),
                 "search": shlex.join(search_cmd), "command": command, "versions": _versions(),
                 "sim_version": str(data.get("railforce_version", "?"))}
-    return {"report_warnings": [], "title": title,
+    conservative = (_conservative_section(data, answers, evaluations, summary, L, q, step)
+                    if several else None)
+    if several:  # every criterion's state in the table of evaluations
+        for row, e in zip(rows, evaluations, strict=True):
+            row["states"] = []
+            for a in answers:
+                st = ((e.get("states") or {}).get(str(a.get("criterion"))) or {})
+                name = st.get("state")
+                row["states"].append({
+                    "result": {"satisfied": t("passed"), "violated": t("failed")}.get(
+                        name, t("undetermined")) + (" " + t("cmp_by_derailment_short")
+                                                    if st.get("decided_by_derailment")
+                                                    else ""),
+                    "state": {"satisfied": "pass", "violated": "fail"}.get(name,
+                                                                           "undetermined"),
+                    "margin": L.pct(_num(st.get("margin")), 1, sign=True)
+                    if _num(st.get("margin")) is not None else "–"})
+    return {"report_warnings": [], "title": title, "conservative": conservative,
+            "criteria_labels": [_crit_label(str(a.get("criterion")), L) for a in answers]
+            if several else [],
             "answer": {"text": answer, "state": state, "lines": lines,
                        "crossings": crossings},
             "evaluations": rows, "fig": fig,

@@ -1799,6 +1799,163 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
         "en": "Evaluations that are not satisfied without being violated: {items}.",
         "uk": "Розрахунки з висновком «не визначено» або з помилкою: {items}."},
     "sr_eval_undetermined": {"en": "undetermined", "uk": "не визначено"},
+    # the search of several criteria: how conservative each was against the derailment
+    # (railforce critical --criterion derailed --criterion ..., docs/batch.md section 6)
+    "cmp_sec": {"en": "How conservative each criterion was",
+                "uk": "Наскільки консервативним був кожен критерій"},
+    "cmp_cap": {"en": "Each criterion's first exceedance against the derailment of the wheel in "
+                      "the simulation, on the same runs.",
+                "uk": "Перше перевищення кожного критерію порівняно зі сходом колеса з рейки в "
+                      "моделюванні, на тих самих розрахунках."},
+    "cmp_intro": {
+        "en": "The reference is the derailment in the simulation (contact.model: climb; its "
+              "derailed event: a flange tip over its rail's crown, or a wheel fallen off its "
+              "rail). For each criterion the value at which it was first exceeded is compared "
+              "with the value at which the wheel first derailed, both found by the same search "
+              "on the same runs. A criterion exceeded only above the derailment, or never, is "
+              "NOT conservative: it did not warn of the danger.",
+        "uk": "Еталоном є схід колеса з рейки в моделюванні (contact.model: climb; подія "
+              "derailed — вершина гребеня вище від поверхні кочення рейки або колесо, що впало "
+              "з рейки). Для кожного критерію значення, за якого його вперше перевищено, "
+              "порівнюється зі значенням, за якого колесо вперше зійшло з рейки; обидва "
+              "знайдено тим самим пошуком на тих самих розрахунках. Критерій, перевищений лише "
+              "вище від значення сходу або не перевищений взагалі, НЕ є консервативним: він "
+              "не попередив про небезпеку."},
+    "cmp_caveat": {
+        "en": "Both are first crossings found at the scan's step ({step}) and narrowed to the "
+              "tolerance ({tol}): a derailment in a window narrower than the step can be "
+              "missed, so a criterion called conservative is so at that resolution only; above "
+              "a first crossing a response may be satisfied again.",
+        "uk": "В обох випадках це перші зміни висновку, знайдені з кроком початкового "
+              "перебору ({step}) і звужені до допуску ({tol}): схід у вікні, вужчому за крок, "
+              "може бути пропущено, тож критерій, названий консервативним, є таким лише з цією "
+              "роздільністю; вище від першої зміни висновку реакція може знову задовольняти "
+              "критерій."},
+    "cmp_not_monotonic": {
+        "en": "The derailment is NOT monotonic in this range ({n} changes between scanned "
+              "values): the first derailment is compared.",
+        "uk": "Схід з рейки НЕ є монотонним у цьому діапазоні (змін між значеннями перебору: "
+              "{n}): порівнюється перший схід."},
+    "cmp_no_derailed": {
+        "en": "No comparison: the derailment (criterion derailed, contact.model: climb) was not "
+              "searched; the answers stand side by side.",
+        "uk": "Порівняння немає: схід з рейки (критерій derailed, contact.model: climb) не "
+              "шукали; відповіді наведено поруч."},
+    "cmp_derailed_label": {"en": "Derailment in the simulation (derailed)",
+                           "uk": "Схід колеса з рейки в моделюванні (derailed)"},
+    "cmp_derailed_source": {
+        "en": "the simulation itself: contact.model climb (docs/climb.md, section 7)",
+        "uk": "саме моделювання: contact.model climb (docs/climb.md, розділ 7)"},
+    "cmp_col_first": {"en": "First exceeded", "uk": "Уперше перевищено"},
+    "cmp_col_derailed": {"en": "Wheel derailed", "uk": "Схід колеса"},
+    "cmp_col_margin": {"en": "Below the derailment by", "uk": "Нижче від сходу на"},
+    "cmp_col_verdict": {"en": "Verdict", "uk": "Висновок"},
+    "cmp_col_sources": {"en": "Sources", "uk": "Джерела"},
+    "cmp_none_up_to": {"en": "not up to {high}", "uk": "не до {high}"},
+    "cmp_at_least": {"en": "at least {m}", "uk": "щонайменше {m}"},
+    "cmp_by_derailment_short": {"en": "(by the derailment)", "uk": "(через схід)"},
+    "cmp_reference": {"en": "reference", "uk": "еталон"},
+    "cmp_conservative": {"en": "conservative", "uk": "консервативний"},
+    "cmp_no_margin": {"en": "NO MARGIN", "uk": "БЕЗ ЗАПАСУ"},
+    "cmp_not_conservative": {"en": "NOT CONSERVATIVE", "uk": "НЕ КОНСЕРВАТИВНИЙ"},
+    "cmp_undetermined": {"en": "undetermined", "uk": "не визначено"},
+    "cmp_below": {
+        "en": "{criterion} was first exceeded at {x}; the wheel derailed at {d}: the criterion "
+              "flagged the danger {m} ({pct}) below the derailment ({lo} to {hi} from the ends "
+              "of the brackets).",
+        "uk": "{criterion}: уперше перевищено при {x}; колесо зійшло з рейки при {d}: критерій "
+              "попередив про небезпеку на {m} ({pct}) нижче від значення сходу (від {lo} до "
+              "{hi} за межами інтервалів)."},
+    "cmp_below_at_low": {
+        "en": "{criterion} was exceeded already at the lowest value, {low}; the wheel derailed "
+              "at {d}: the criterion flagged the danger at least {m} ({pct}) below the "
+              "derailment.",
+        "uk": "{criterion}: перевищено вже при найменшому значенні {low}; колесо зійшло з "
+              "рейки при {d}: критерій попередив про небезпеку щонайменше на {m} ({pct}) нижче "
+              "від значення сходу."},
+    "cmp_below_no_derailment": {
+        "en": "{criterion} was first exceeded at {x}; the wheel did not derail up to {high}: "
+              "the criterion flagged the danger at least {m} ({pct}) below the highest value "
+              "searched.",
+        "uk": "{criterion}: уперше перевищено при {x}; до {high} колесо з рейки не зійшло: "
+              "критерій попередив про небезпеку щонайменше на {m} ({pct}) нижче від "
+              "найбільшого значення пошуку."},
+    "cmp_never": {
+        "en": "NOT CONSERVATIVE: {criterion} was satisfied at every evaluated value up to "
+              "{high}, while the wheel derailed at {d}: it never flagged the danger.",
+        "uk": "НЕ КОНСЕРВАТИВНИЙ: {criterion} — критерій виконано за всіх оцінених значень до "
+              "{high}, тоді як колесо зійшло з рейки при {d}: він жодного разу не попередив "
+              "про небезпеку."},
+    "cmp_above": {
+        "en": "NOT CONSERVATIVE: {criterion} was first exceeded at {x}, above the derailment "
+              "at {d}: it was satisfied where the wheel had already derailed.",
+        "uk": "НЕ КОНСЕРВАТИВНИЙ: {criterion} — уперше перевищено при {x}, вище від сходу при "
+              "{d}: критерій виконувався там, де колесо вже зійшло з рейки."},
+    "cmp_satisfied_at_low": {
+        "en": "NOT CONSERVATIVE: {criterion} was satisfied at the lowest value, {low}, where "
+              "the wheel had already derailed: it did not flag the danger.",
+        "uk": "НЕ КОНСЕРВАТИВНИЙ: {criterion} — критерій виконано при найменшому значенні "
+              "{low}, де колесо вже зійшло з рейки: він не попередив про небезпеку."},
+    "cmp_by_derailment": {
+        "en": "NO MARGIN: {criterion} was satisfied at every evaluated value at which the wheel "
+              "stayed on its rail; its violation at {u} is the derailment's own (a wheel off "
+              "its rail), not its value's: it flagged no danger below the derailment ({d}) at "
+              "this search's resolution.",
+        "uk": "БЕЗ ЗАПАСУ: {criterion} — критерій виконано за всіх оцінених значень, за яких "
+              "колесо залишалося на рейці; його порушення при {u} спричинене самим сходом "
+              "(колесо поза рейкою), а не його значенням: нижче від сходу ({d}) він не "
+              "попередив про небезпеку з роздільністю цього пошуку."},
+    "cmp_exceeded_at_derailment": {
+        "en": "NO MARGIN: {criterion} was satisfied at every evaluated value at which the wheel "
+              "stayed on its rail and first exceeded in the run that derailed, at {u}: it "
+              "flagged no danger below the derailment ({d}) at this search's resolution; a "
+              "narrower tolerance would tell which comes first.",
+        "uk": "БЕЗ ЗАПАСУ: {criterion} — критерій виконано за всіх оцінених значень, за яких "
+              "колесо залишалося на рейці, а вперше перевищено в розрахунку зі сходом, при "
+              "{u}: нижче від сходу ({d}) він не попередив про небезпеку з роздільністю цього "
+              "пошуку; менший допуск покаже, що настає раніше."},
+    "cmp_undetermined_at_derailment": {
+        "en": "NO MARGIN: {criterion} was satisfied at every evaluated value at which the wheel "
+              "stayed on its rail; at {u}, the run that derailed, it is undetermined "
+              "({reason}): it flagged no danger below the derailment ({d}) at this search's "
+              "resolution.",
+        "uk": "БЕЗ ЗАПАСУ: {criterion} — критерій виконано за всіх оцінених значень, за яких "
+              "колесо залишалося на рейці; при {u}, у розрахунку зі сходом, висновок не "
+              "визначено ({reason}): нижче від сходу ({d}) він не попередив про небезпеку з "
+              "роздільністю цього пошуку."},
+    "cmp_overlap": {
+        "en": "NO MARGIN: {criterion} was first not satisfied at {x}, the wheel derailed at "
+              "{d}: the brackets overlap, which comes first is not resolved at this tolerance.",
+        "uk": "БЕЗ ЗАПАСУ: {criterion} — уперше не виконано при {x}, колесо зійшло з рейки при "
+              "{d}: інтервали перекриваються, що настає раніше, за цього допуску не визначено."},
+    "cmp_derailed_undetermined": {
+        "en": "UNDETERMINED: the derailment's own answer is undetermined ({reason}): nothing "
+              "can be said of how conservative {criterion} was.",
+        "uk": "НЕ ВИЗНАЧЕНО: відповідь щодо самого сходу не визначено ({reason}): про "
+              "консервативність критерію «{criterion}» нічого сказати не можна."},
+    "cmp_criterion_undetermined": {
+        "en": "UNDETERMINED: the answer for {criterion} is undetermined ({reason}).",
+        "uk": "НЕ ВИЗНАЧЕНО: відповідь для критерію «{criterion}» не визначено ({reason})."},
+    "cmp_neither": {
+        "en": "UNDETERMINED: neither was {criterion} exceeded nor did the wheel derail from "
+              "{low} to {high}: widen the range.",
+        "uk": "НЕ ВИЗНАЧЕНО: від {low} до {high} ні критерій «{criterion}» не перевищено, ні "
+              "колесо не зійшло з рейки: розширте діапазон."},
+    "cmp_both_at_low": {
+        "en": "UNDETERMINED: {criterion} is exceeded and the wheel derails already at the "
+              "lowest value, {low}: search again from a lower value.",
+        "uk": "НЕ ВИЗНАЧЕНО: критерій «{criterion}» перевищено і колесо сходить з рейки вже "
+              "при найменшому значенні {low}: повторіть пошук від меншого значення."},
+    "cmp_ans_bracketed": {"en": "{criterion}: first violated at {x}.",
+                          "uk": "{criterion}: уперше не виконано при {x}."},
+    "cmp_ans_not_violated": {"en": "{criterion}: satisfied at every evaluated value from {low} "
+                                   "to {high}.",
+                             "uk": "{criterion}: виконано за всіх оцінених значень від {low} "
+                                   "до {high}."},
+    "cmp_ans_at_low": {"en": "{criterion}: violated already at the lowest value, {low}.",
+                       "uk": "{criterion}: не виконано вже при найменшому значенні {low}."},
+    "cmp_ans_undetermined": {"en": "{criterion}: UNDETERMINED ({reason}).",
+                             "uk": "{criterion}: НЕ ВИЗНАЧЕНО ({reason})."},
     # -- curved track (simulate report; issue 14): the design geometry, the curves block ----
     "in_alignment": {"en": "Design geometry of the track (alignment)",
                      "uk": "Проєктна геометрія колії (план і підвищення)"},
