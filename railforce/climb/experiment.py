@@ -223,9 +223,10 @@ def detect_climb(run: ClimbRun) -> dict:
     fin = np.isfinite(yq)
     j = int(np.argmax(np.where(fin, yq, -np.inf)))
     lift5 = np.nonzero(run.lift[:, 1] > 5e-3)[0]
-    # the climb's start: the flange first carries load at 45 deg or more; its end: the run's
-    # (derailed: the flange tip over the crown); the wheelset rolls on at the setup's speed
-    on_flange = np.flatnonzero(np.where(ok, ang, -np.inf) >= math.radians(45.0))
+    # the climb's start: the flange first carries load at its contact's flange angle (45 deg)
+    # or more; its end: the run's (derailed: the flange tip over the crown); the wheelset
+    # rolls on at the setup's speed
+    on_flange = np.flatnonzero(np.where(ok, ang, -np.inf) >= run.setup.flange_angle)
     t_flange = float(run.t[on_flange[0]]) if on_flange.size else math.nan
     duration = float(run.t[-1]) - t_flange if run.derailed else math.nan
     out.update({
@@ -406,9 +407,10 @@ ANIMATION_FPS = _section.ANIMATION_FPS
 
 def animation_rows(run: ClimbRun, frames: int = ANIMATION_FRAMES) -> np.ndarray:
     """The rows of a run an animation shows: evenly in time from shortly before the right
-    flange first carries load at 45 deg or more (the climb's start) to the run's end
-    (:func:`railforce.climb.section.animation_rows`)."""
-    return _section.animation_rows(run.t, run.angle[:, 1], frames)
+    flange first carries load at its setup's flange angle (45 deg) or more (the climb's
+    start) to the run's end (:func:`railforce.climb.section.animation_rows`)."""
+    return _section.animation_rows(run.t, run.angle[:, 1], frames,
+                                   start=math.degrees(run.setup.flange_angle))
 
 
 def animate(run: ClimbRun, path, *, frames: int = ANIMATION_FRAMES, fps: int = ANIMATION_FPS,

@@ -30,7 +30,7 @@ import numpy as np
 __all__ = ["SECTION_TEXT", "VehicleStates", "WheelOnRail", "animation_rows", "climbing_wheel",
            "contact_points", "key_instants", "run_states", "static_state", "vehicle_states",
            "view_limits", "write_result_animation", "write_vehicle_animation",
-           "ANIMATION_FRAMES", "ANIMATION_FPS", "FLANGE_DEG"]
+           "ANIMATION_FRAMES", "ANIMATION_FPS", "flange_deg"]
 
 #: the texts of a drawing (English: railforce climb's animation; the report passes its own)
 SECTION_TEXT = {
@@ -42,10 +42,29 @@ SECTION_TEXT = {
 #: Frames of a climb's animation, and its frame rate [1/s].
 ANIMATION_FRAMES = 48
 ANIMATION_FPS = 8
-#: the contact angle [deg] from which a wheel's contact counts as on its flange (the climb's
-#: start, as railforce climb's t_flange and the climb model's directing force)
-FLANGE_DEG = 45.0
 SIDES = ("left", "right")
+
+
+def _flange_angle() -> float:
+    """The contact angle [rad] from which a wheel's contact counts as on its flange (the
+    climb's start, as railforce climb's t_flange and the climb model's directing force): the
+    climb contact's own threshold, :attr:`railforce.climb.model.ClimbSetup.flange_angle`
+    (45 deg), read when it is needed, so that importing this module does not import the
+    compiled contact."""
+    from railforce.climb.model import ClimbSetup
+
+    return float(ClimbSetup.flange_angle)
+
+
+def flange_deg() -> float:
+    """The climb contact's flange threshold in degrees (45; :func:`_flange_angle`)."""
+    return math.degrees(_flange_angle())
+
+
+def __getattr__(name: str):
+    if name == "FLANGE_DEG":  # the threshold in degrees, as a module attribute (flange_deg)
+        return flange_deg()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 class WheelOnRail:
@@ -245,16 +264,16 @@ def climbing_wheel(lift: np.ndarray, events=(), wheelsets=()) -> tuple[int, int]
 def key_instants(angle: np.ndarray, lift: np.ndarray,
                  derailed: bool) -> list[tuple[tuple[str, ...], int]]:
     """The rows a report draws of one wheel's histories (``angle`` [rad], ``lift`` [m], (n,)),
-    each with what it is, in time order: ``flange`` its contact angle first at FLANGE_DEG or
-    more, ``angle`` the largest contact angle, ``lift`` the largest lift or drop (the largest
-    ``|lift|``: a wheel that falls off its rail has a negative lift), and ``derailed``
-    (the run stopped after it) or ``end``, the last row. A row that is several of these is
-    drawn once with all its names; a wheel that never touched its flange has no ``flange``
-    row."""
+    each with what it is, in time order: ``flange`` its contact angle first at
+    :func:`flange_deg` or more, ``angle`` the largest contact angle, ``lift`` the largest
+    lift or drop (the largest ``|lift|``: a wheel that falls off its rail has a negative
+    lift), and ``derailed`` (the run stopped after it) or ``end``, the last row. A row that
+    is several of these is drawn once with all its names; a wheel that never touched its
+    flange has no ``flange`` row."""
     ang = np.nan_to_num(np.asarray(angle, float), nan=-np.inf)
     lft = np.nan_to_num(np.asarray(lift, float), nan=-np.inf)
     named: list[tuple[str, int]] = []
-    on = np.flatnonzero(ang >= math.radians(FLANGE_DEG))
+    on = np.flatnonzero(ang >= _flange_angle())
     if on.size:
         named.append(("flange", int(on[0])))
     if np.isfinite(ang).any():
@@ -270,13 +289,14 @@ def key_instants(angle: np.ndarray, lift: np.ndarray,
 
 
 def animation_rows(t: np.ndarray, angle: np.ndarray, frames: int = ANIMATION_FRAMES,
-                   start: float = FLANGE_DEG) -> np.ndarray:
+                   start: float | None = None) -> np.ndarray:
     """The rows an animation shows: evenly in time from shortly before the wheel's contact
-    angle ``angle`` (n,) [rad] first reaches ``start`` degrees (the climb's start; the first
-    row if it never does) to the last row (railforce climb's rule)."""
+    angle ``angle`` (n,) [rad] first reaches ``start`` degrees (the climb's start, by default
+    :func:`flange_deg`; the first row if it never does) to the last row (railforce climb's
+    rule)."""
     t = np.asarray(t, float)
     ang = np.nan_to_num(np.asarray(angle, float), nan=-np.inf)
-    on = np.flatnonzero(ang >= math.radians(start))
+    on = np.flatnonzero(ang >= (_flange_angle() if start is None else math.radians(start)))
     t0 = t[on[0]] if on.size else t[0]
     t0 = max(t[0], t0 - 0.1 * (t[-1] - t0))
     times = np.linspace(t0, t[-1], frames)
