@@ -183,6 +183,19 @@ def _record(k, k0, t, cases, X, P, store, peaks, t_start, sc):
 DERAILED = 3
 
 
+@jit_leaf
+def _on_climb(cases, P):
+    """Whether a case of the group is on the climb contact (contact.model: climb), whose
+    derailed test runs after each accepted step. The other models skip the test's call: a
+    call of this njit function (it takes ``P`` and the scratch, about 50 arrays, each counted
+    on entry and exit: docs/performance.md, section 5) after every accepted step cost 4-5 % of
+    the benchmark's case on the conicity model, where the test has nothing to do."""
+    for g in range(cases.size):
+        if P.wsp[cases[g], 0, _CSET] >= 0.0:
+            return True
+    return False
+
+
 @njit
 def _derailed(cases, t, X, P, sc, stats, k, tmp):
     """Index (in the group) of the first case on the climb contact in which a flange tip is
@@ -228,6 +241,7 @@ def _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit
     Xi = np.empty((ng, ns))
     t = state[0]
     h = state[1]
+    climb = _on_climb(cases, P)
     for k in range(k0, k1):
         if k == 0:
             t = t_out[0]
@@ -276,9 +290,10 @@ def _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit
                 bad = _bad_case(X, limit)
                 if bad >= 0:
                     return _fail(stats, state, 1, bad, t, h)
-                bad = _derailed(cases, t, X, P, sc, stats, k, Xi[:1])
-                if bad >= 0:
-                    return _fail(stats, state, DERAILED, bad, t, h)
+                if climb:
+                    bad = _derailed(cases, t, X, P, sc, stats, k, Xi[:1])
+                    if bad >= 0:
+                        return _fail(stats, state, DERAILED, bad, t, h)
                 factor = min(5.0, 0.9 * err**-0.2) if err > 0 else 5.0
                 if not last:
                     h = h_try * factor
@@ -302,6 +317,7 @@ def _rk4_chunk(cases, t_out, k0, k1, X, K, state, h0, limit, P, store, peaks, t_
     ng, ns = X.shape
     Xs = np.empty((ng, ns))
     t = state[0]
+    climb = _on_climb(cases, P)
     for k in range(k0, k1):
         if k == 0:
             t = t_out[0]
@@ -335,9 +351,10 @@ def _rk4_chunk(cases, t_out, k0, k1, X, K, state, h0, limit, P, store, peaks, t_
                 bad = _bad_case(X, limit)
                 if bad >= 0:
                     return _fail(stats, state, 1, bad, t, 0.0)
-                bad = _derailed(cases, t, X, P, sc, stats, k, Xs[:1])
-                if bad >= 0:
-                    return _fail(stats, state, DERAILED, bad, t, 0.0)
+                if climb:
+                    bad = _derailed(cases, t, X, P, sc, stats, k, Xs[:1])
+                    if bad >= 0:
+                        return _fail(stats, state, DERAILED, bad, t, 0.0)
             t = t_out[k]
         _record(k, k0, t, cases, X, P, store, peaks, t_start, sc)
     state[0] = t
