@@ -393,3 +393,23 @@ def test_a_real_search_reuses_its_folder_and_reports_in_both_languages(tmp_path)
         L = Lang(lang)
         assert kind == "search" and L.t("cmp_sec") in html
         assert L.t("cmp_undetermined") in html and "EN 14363" in html
+
+
+def test_a_violation_another_criterion_found_below_the_scan_is_the_first_change():
+    """The scan (step 10) misses a violation of `a` in [52, 54); the derailment's k-section
+    evaluates 52.5 there. The first change of `a` is taken among every value evaluated,
+    so its bracket moves down to it: never 'first exceeded at 80-90' (nor 'not violated')
+    with a violation evaluated at 52.5 in the same search."""
+    def a(v):
+        return 52.0 <= v < 54.0 or v >= 85.0
+
+    def evaluate(values, iteration):
+        return {v: {"a": a(v), "b": 52.0 <= v < 54.0, DERAILED: v >= 53.0} for v in values}
+
+    got = bracket_first_crossings(evaluate, 50.0, 100.0, ["a", "b", DERAILED], tolerance=0.5,
+                                  scan=6, per_iteration=3)
+    assert got[DERAILED].passing < 53.0 <= got[DERAILED].violating
+    for c in ("a", "b"):  # b: satisfied at every scanned value
+        assert got[c].status == "bracketed", c
+        assert got[c].passing < 52.0 <= got[c].violating < 54.0, c
+    assert got["b"].crossings == []  # what the scan saw, as before

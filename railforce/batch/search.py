@@ -188,9 +188,12 @@ def bracket_first_crossings(evaluate: Callable[[list[float], int], dict[float, d
     run answers every criterion). The scan is common; then, per iteration, every criterion
     whose bracket is still wider than ``tolerance`` adds ``per_iteration`` values inside it,
     all of them evaluated as one batch (a value two criteria need is evaluated once). Every
-    value evaluated for one criterion narrows the bracket of another it falls in (the first
-    change among all the values evaluated inside the bracket), so the brackets of two
-    criteria are read on the same values: one never lies strictly inside the other's.
+    value evaluated for one criterion narrows the bracket of another it falls in, so the
+    brackets of two criteria are read on the same values: one never lies strictly inside the
+    other's. The first change is taken among every value evaluated, for any criterion: a
+    value evaluated for one criterion below another's bracket (or where the scan saw no
+    change of the other) that is not satisfied for the other moves that bracket down to it,
+    and "not_violated" means not violated at any value evaluated.
     """
     seen: dict[float, dict[str, str]] = {}
 
@@ -212,48 +215,52 @@ def bracket_first_crossings(evaluate: Callable[[list[float], int], dict[float, d
     scan_points = [low + (high - low) * i / (scan - 1) for i in range(scan)]
     run(scan_points, 0)
     out: dict[str, Bracket] = {}
-    active: dict[str, list] = {}  # criterion -> [passing, upper, iterations, crossings]
+    crossings: dict[str, list[dict]] = {}
+    open_: dict[str, int] = {}  # criterion -> its iterations; not yet answered at the low end
     for c in criteria:
-        crossings = [{"from": p, "to": q,
-                      "change": f"{_WORD[seen[p][c]]}->{_WORD[seen[q][c]]}"}
-                     for p, q in zip(scan_points, scan_points[1:], strict=False)
-                     if seen[p][c] != seen[q][c]]
-        change = first_change(scan_points, c)
-        if change is None:
-            out[c] = Bracket("not_violated", None, None, 0, crossings, converged=True)
-        elif change == "low":
+        crossings[c] = [{"from": p, "to": q,
+                         "change": f"{_WORD[seen[p][c]]}->{_WORD[seen[q][c]]}"}
+                        for p, q in zip(scan_points, scan_points[1:], strict=False)
+                        if seen[p][c] != seen[q][c]]
+        if seen[scan_points[0]][c] != "satisfied":
             state = seen[scan_points[0]][c]
             out[c] = Bracket("violated_at_low" if state == "violated" else "undetermined",
                              None, scan_points[0] if state == "violated" else None, 0,
-                             crossings, upper=scan_points[0], upper_state=state,
+                             crossings[c], upper=scan_points[0], upper_state=state,
                              converged=True)
         else:
-            active[c] = [*change, 0, crossings]
+            open_[c] = 0
     iteration = 0
     while True:
-        for c, b in active.items():  # the values evaluated inside the bracket, for any one
-            inner = sorted(v for v in seen if b[0] < v < b[1])
-            if inner:
-                nxt = first_change([b[0], *inner, b[1]], c)
-                if isinstance(nxt, tuple):  # always: passing is satisfied, upper is not
-                    b[0], b[1] = nxt
-        need = [c for c, b in active.items() if wide(b) and b[2] < max_iterations]
+        # each bracket: the first change among every value evaluated so far, for any
+        # criterion (a value evaluated for another one below a bracket, or where the scan saw
+        # no change, is evidence too: the first change is never taken above it)
+        ordered = sorted(seen)
+        brackets = {c: first_change(ordered, c) for c in open_}
+        need = [c for c, b in brackets.items() if b is not None and wide(list(b))
+                and open_[c] < max_iterations]
         if not need:
             break
         iteration += 1
         values = []
         for c in need:
-            b = active[c]
-            b[2] += 1
-            values += [b[0] + (b[1] - b[0]) * (i + 1) / (per_iteration + 1)
+            p, q = brackets[c]
+            open_[c] += 1
+            values += [p + (q - p) * (i + 1) / (per_iteration + 1)
                        for i in range(per_iteration)]
         run(values, iteration)
-    for c, (passing, upper, iterations, crossings) in active.items():
+    for c, iterations in open_.items():
+        b = brackets[c]
+        if b is None:
+            out[c] = Bracket("not_violated", None, None, iterations, crossings[c],
+                             converged=True)
+            continue
+        passing, upper = b
         done = not wide([passing, upper])
         state = seen[upper][c]
         out[c] = Bracket("bracketed" if done and state == "violated" else "undetermined",
                          passing, upper if state == "violated" else None, iterations,
-                         crossings, upper=upper, upper_state=state, converged=done)
+                         crossings[c], upper=upper, upper_state=state, converged=done)
     return {c: out[c] for c in criteria}
 
 
@@ -423,6 +430,15 @@ def _answer(criterion: str, found: Bracket, ordered: list[dict], u: str, tol: fl
                       f"{_fmt_value(found.upper, u)}] did not reach the tolerance "
                       f"{_fmt_value(tol, u)} in {found.iterations} iterations")
     own = []
+    first_scan = found.crossings[0] if found.crossings else None
+    if found.upper is not None and passing is not None and (
+            first_scan is None or found.upper <= first_scan["from"]):
+        own.append("the first change lies below "
+                   + (f"the scan's first change ({_fmt_value(first_scan['from'], u)}-"
+                      f"{_fmt_value(first_scan['to'], u)})" if first_scan else
+                      "every change the scan saw (none)")
+                   + f": a value evaluated for another criterion, {_fmt_value(found.upper, u)}, "
+                   "is not satisfied for this one (a window narrower than the scan step)")
     if len(found.crossings) > 1:
         own.append(f"the response is not monotonic in this range: {len(found.crossings)} "
                    "changes between scan points; the first is bracketed")
@@ -597,8 +613,9 @@ def compare_to_derailed(x: dict, d: dict, low: float, high: float, u: str) -> di
         how = "its bracket overlaps the derailment's"
     return done(case, "no_margin", f"NO MARGIN: {first_x()}, {derail()}: {name} was satisfied at "
                 f"every evaluated value at which the wheel stayed on its rail; {how}: it "
-                "flagged no danger below the derailment at this search's resolution "
-                "(narrow --tol to resolve which comes first)", at_derailment=bool(at),
+                "flagged no danger below the derailment at this search's resolution"
+                + ("" if case == "by_derailment" else
+                   " (narrow --tol to resolve which comes first)"), at_derailment=bool(at),
                 margin_high=(du - xp) if xp is not None else None)
 
 

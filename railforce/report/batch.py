@@ -1396,7 +1396,7 @@ def build_search_context(folder: str | Path, lang: Lang, *, command: str, report
         if _flag(e.get("creep_above_friction")):
             validity.append("> μQ")
         rows.append({"value": q(e.get("value")), "result": result, "state": st,
-                     "validity": validity,
+                     "validity": validity, "states": [],
                      "margin": L.pct(_num(e.get("margin")), 1, sign=True)
                      if _num(e.get("margin")) is not None else "–",
                      "governing": governing or "–",
