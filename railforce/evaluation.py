@@ -15,6 +15,7 @@ docs/report.md).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -263,6 +264,9 @@ def _maxima(run, vehicle) -> tuple[list[WheelsetMaxima], list[str]]:
     from railforce.contact.tables import contact_model
 
     profile = contact_model(case) == "profile"  # the tables' range (not the climb contact)
+    # the climb contact: each contact region's creep force against mu N of that region
+    climb = _climb_creep_ratio(run, vehicle, win) if contact_model(case) == "climb" else None
+    limit = 1.0 if climb is None else climb_creep_limit(case)
     beyond: list[str] = []
     from railforce.contact.tables import W_RANGE as table_range
     for i, name in enumerate(run.wheelsets):
@@ -278,6 +282,8 @@ def _maxima(run, vehicle) -> tuple[list[WheelsetMaxima], list[str]]:
             with np.errstate(divide="ignore", invalid="ignore"):
                 util = np.where(qt > 0, np.hypot(fx, fy) / (mu * np.where(qt > 0, qt, 1.0)),
                                 0.0)
+            if climb is not None:
+                util = climb[:, i, j]
             wheels[side] = WheelMaxima(
                 creep_lateral_max=amax(h["creep_lateral"][:, i, j]),
                 creep_longitudinal_max=amax(h["creep_longitudinal"][:, i, j]),
@@ -289,7 +295,7 @@ def _maxima(run, vehicle) -> tuple[list[WheelsetMaxima], list[str]]:
                 flange_contact_fraction=float(h["flange_contact"][win, i, j].mean())
                 if win.any() else 0.0,
                 creep_to_friction_max=float(util.max()) if util.size else 0.0)
-            if wheels[side].creep_to_friction_max > 1.0 + CREEP_FRICTION_TOLERANCE:
+            if wheels[side].creep_to_friction_max > limit + CREEP_FRICTION_TOLERANCE:
                 over_friction.append((f"{name} {side}", float(util.max())))
             if q.size and q.min() <= 0:
                 lifted.append(f"{name} {side}")
@@ -307,7 +313,12 @@ def _maxima(run, vehicle) -> tuple[list[WheelsetMaxima], list[str]]:
     if over_friction:
         worst = max(r for _, r in over_friction)
         named = ", ".join(f"{w} ({r:.2f})" for w, r in over_friction)
-        if saturated:
+        if climb is not None:
+            warnings.append(f"a contact region's creep force reaches up to {worst:.4f} x mu N "
+                            "(its normal force, with its friction) although the climb "
+                            f"contact's creep law bounds it at {limit:.4f} x mu N, on the "
+                            f"wheels {named}")
+        elif saturated:
             warnings.append(f"the creep force reaches up to {worst:.4f} x mu Q (mu = {mu}) "
                             f"although the law is saturated ({case.contact.saturation}), "
                             f"on the wheels {named}")
@@ -334,6 +345,101 @@ def _maxima(run, vehicle) -> tuple[list[WheelsetMaxima], list[str]]:
 
     warnings.extend(curvature_warnings(case))
     return out, warnings
+
+
+def climb_creep_limit(case) -> float:
+    """The largest creep force over ``mu N`` the climb contact's creep law gives a region:
+    FASTSIM on its ``n`` x ``n`` grid (railforce.contact.fastsim.creep_fastsim) bounds each
+    element's traction by ``mu`` times the Hertzian pressure at the element's midpoint, so a
+    fully sliding region carries ``mu`` times the midpoint sum of the pressure, which is not
+    ``N`` exactly (1.0024 N on the contact's 16 x 16 grid, 1.0006 N on 32 x 32); Polach's
+    method saturates at ``mu N``."""
+    from railforce.climb.vehicle import _setup_of
+
+    st = _setup_of(case)
+    if st.creep != "fastsim":
+        return 1.0
+    n = int(st.fastsim_grid)
+    y = -1.0 + (2.0 * np.arange(n) + 1.0) / n             # strip midpoints, y / b
+    half = np.sqrt(1.0 - y * y)                             # the strip's half-length / a
+    x = half[:, None] * (1.0 - (2.0 * np.arange(n) + 1.0) / n)[None, :]
+    pressure = (2.0 / math.pi) * (1.0 - x * x - (y * y)[:, None])   # over N / (a b)
+    return float(np.sum(pressure * (2.0 * half / n)[:, None] * (2.0 / n)))
+
+
+def _climb_creep_ratio(run, vehicle, win) -> np.ndarray:
+    """On ``contact.model: climb`` (docs/climb.md 7): per output row of the window and wheel
+    the largest ``sqrt(F_x^2 + F_t^2) / (mu N)`` of its contact regions, each region with its
+    own normal force ``N`` and friction (the flange's above the contact's flange angle, else
+    the tread's), ``(n_win, nws, 2)``; 0 for a wheel no region carries.
+
+    The per-wheel histories hold the tread regions' creep forces and their *vertical* force
+    only: against ``mu`` times that vertical force a saturated creep force of a region on an
+    inclined tread (8 deg on the GOST wheel's 1:7 outer tread, with the lateral creep force's
+    vertical part pointing down) reads up to a few per cent above friction, although the
+    contact's FASTSIM (or Polach's method) bounds each region's force by ``mu N``. So the
+    regions are found again here, by the contact of the dynamics
+    (:func:`railforce.climb.model.wheel_forces`) at each row's state: the wheelset's
+    coordinates and rates from the run, its static state as the simulation found it
+    (:func:`railforce.climb.vehicle.climb_arrays`), the rails' displacements from the
+    histories and their apparent velocities from those by differences in time."""
+    from railforce.climb.model import MAX_POINTS, N_REC, REC, wheel_forces
+    from railforce.climb.vehicle import (
+        _M_DATUM,
+        _M_HU,
+        _M_HW,
+        _M_R,
+        _M_U0,
+        _M_W0,
+        climb_arrays,
+    )
+
+    case = run.case
+    h = run.histories
+    rows = np.flatnonzero(win)
+    nws = len(run.wheelsets)
+    out = np.zeros((rows.size, nws, 2))
+    if rows.size == 0:
+        return out
+    arr = climb_arrays([case], [vehicle])
+    prm = arr.params[0]
+    v = float(case.speed)
+    names = list(run.coordinate_names)
+    eta = np.concatenate([h["rail_lateral"], h["rail_vertical"]], axis=2)  # (n, nws, 4)
+    vel = (np.gradient(eta, run.t, axis=0) if run.t.size > 1 else np.zeros_like(eta))
+    kappa = h.get("curvature")
+    col = {k: n for n, k in enumerate(REC)}
+    rec = np.zeros((MAX_POINTS, N_REC))
+    gbuf = np.empty(int(arr.sizes[:, :, 1].max()))
+    for i, ws in enumerate(run.wheelsets):
+        k = int(arr.pair[0, i])
+        meta, sizes = arr.meta[k], arr.sizes[k]
+        ix = {c: names.index(f"{ws}.{c}") for c in ("y", "z", "phi", "psi")}
+        heads = [names.index(f"{ws}_rail_{sd}.y") for sd in SIDES]
+        om = v / float(arr.r_static[0, i])
+        for n, r in enumerate(rows):
+            q, qd = run.coordinates[r], run.velocities[r]
+            if not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
+                continue
+            psid = qd[ix["psi"]] + (v * kappa[r, i] if kappa is not None else 0.0)
+            for j in range(2):
+                sgn = 1.0 if j == 0 else -1.0
+                e, ev = eta[r, i], vel[r, i]
+                wheel_forces(
+                    arr.wheel[k], meta[_M_W0], meta[_M_HW, 0], sizes[0], arr.rail[k],
+                    meta[_M_U0], meta[_M_HU, 0], sizes[1], meta[_M_DATUM], meta[_M_R],
+                    arr.hertz[k], prm, j, q[ix["psi"]], q[ix["psi"]] - ev[j] / v,
+                    q[ix["y"]] - e[j] - sgn * q[heads[j]], arr.z0[0, i] + q[ix["z"]] - e[2 + j],
+                    arr.phi0[0, i] + q[ix["phi"]], om, qd[ix["y"]], qd[ix["z"]], qd[ix["phi"]],
+                    psid, ev[j] + sgn * qd[heads[j]], ev[2 + j], gbuf, rec)
+                for p in rec:
+                    normal = p[col["normal"]]
+                    if p[col["active"]] == 0.0 or not normal > 0.0:
+                        continue
+                    mu = prm[6] if p[col["angle"]] > prm[7] else prm[5]
+                    ratio = math.hypot(p[col["fx"]], p[col["ft"]]) / (mu * normal)
+                    out[n, i, j] = max(out[n, i, j], ratio)
+    return out
 
 
 #: A profile gauge further than this from the track's gauge is named (the tolerance of the
@@ -368,7 +474,11 @@ def _creep_check(verdict, maxima, contact) -> tuple[CreepCheck, ...]:
     Y/Q verdict that changes with saturation). Every criterion kind depends on the creep
     forces: Y/Q, the 1520 mm coefficient, Prud'homme and (19)-(22) through Y, wheel unloading
     through the roll moment of Y on the wheel loads."""
-    if contact.saturation != "none":
+    from railforce.contact.tables import contact_model
+
+    # the climb contact's creep forces are FASTSIM's or Polach's on each region, never the
+    # linear law (it does not read contact.saturation)
+    if contact.saturation != "none" or contact_model(contact) == "climb":
         return ()
     by_name = {ws.name: ws for ws in maxima}
     flagged = []
