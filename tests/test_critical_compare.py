@@ -298,6 +298,8 @@ def test_the_report_says_how_conservative_each_criterion_was(climb_search, lang)
     html, kind, _ = render_html(out, lang=lang, report_date=date(2026, 12, 18))
     assert kind == "search" and L.t("cmp_sec") in html
     assert html.count('class="alert"') >= 1 and L.t("cmp_col_sources") in html
+    # every criterion's own notes are in the appendix, named
+    assert any(n.startswith("wheel_unloading: ") for n in ctx["appendix"]["notes"])
     if lang == "uk":
         assert re.search(r"[А-Яа-яІіЇїЄєҐґ]", yq["text"])
 
@@ -413,3 +415,35 @@ def test_a_violation_another_criterion_found_below_the_scan_is_the_first_change(
         assert got[c].status == "bracketed", c
         assert got[c].passing < 52.0 <= got[c].violating < 54.0, c
     assert got["b"].crossings == []  # what the scan saw, as before
+
+
+def test_a_killed_search_of_several_criteria_is_marked_with_them(tmp_path, monkeypatch):
+    """The incomplete marker names every criterion; another set of criteria is refused, the
+    same set resumes (docs/batch.md, "A killed or failed search")."""
+    calls = []
+
+    def killed_after_scan(todo, store, executor, *, on_case, **kw):
+        calls.append(len(todo))
+        if len(calls) == 2:
+            raise KeyboardInterrupt
+        for sc in todo:
+            amp = float(str(sc.values["amplitude"]).split()[0])
+            on_case(sc, "done", {"payload": compact_summary(_climb_summary(amp))})
+        return [], 0.0
+
+    monkeypatch.setattr(search_module, "_execute", killed_after_scan)
+    base, out = _base(tmp_path), tmp_path / "s"
+    opts = dict(tolerance="1 mm", scan=6, per_iteration=3, out_dir=out)
+    with pytest.raises(KeyboardInterrupt):
+        find_critical(base, "amplitude", "50 mm", "100 mm", criterion=CRITERIA, **opts)
+    marker = json.loads((out / "search.json").read_text())
+    assert marker["complete"] is False and marker["criteria"] == CRITERIA
+    assert marker["request"]["criteria"] == CRITERIA
+    with pytest.raises(BatchError, match="--criterion derailed --criterion derailment_yq_2m "
+                                         "--criterion wheel_unloading"):
+        find_critical(base, "amplitude", "50 mm", "100 mm", criterion="derailment_yq_2m",
+                      **opts)
+    _fake_runs(monkeypatch, _climb_summary)
+    res = find_critical(base, "amplitude", "50 mm", "100 mm", criterion=CRITERIA, **opts)
+    assert any("resumed an incomplete search" in n for n in res.notes)
+    assert [c["status"] for c in res.comparison] == ["conservative", "no_margin"]

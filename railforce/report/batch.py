@@ -1462,7 +1462,9 @@ def build_search_context(folder: str | Path, lang: Lang, *, command: str, report
         search_cmd += ["--set", f"{k}={v}"]
     search_cmd += ["--out", str(folder)]
     appendix = {"json": compact_json(data),
-                "notes": cut_list([str(n) for n in data.get("notes") or []], "search.json", L),
+                "notes": cut_list([str(n) for n in data.get("notes") or []] + [
+                    f"{a.get('criterion')}: {n}" for a in (answers if several else [])
+                    for n in a.get("notes") or []], "search.json", L),
                 "search": shlex.join(search_cmd), "command": command, "versions": _versions(),
                 "sim_version": str(data.get("railforce_version", "?"))}
     conservative = (_conservative_section(data, answers, evaluations, summary, L, q, step)
