@@ -802,7 +802,8 @@ def critical(
     case: Annotated[Path, typer.Argument(help="The case file (track and vehicle).",
                                          show_default=False)],
     criterion: Annotated[list[str], typer.Option(
-        "--criterion", "-c", help="The criterion, as in summary.json: one that 'railforce "
+        "--criterion", "-c", metavar="CRITERION",
+        help="The criterion, as in summary.json: one that 'railforce "
                                   "criteria' lists (derailment_yq_2m, wheel_unloading, ...), "
                                   "any, or derailed (contact.model: climb: the wheel "
                                   "actually derails in the simulation). Repeatable: every "
