@@ -262,6 +262,16 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
               "16 mm: the gauge widened beyond the model's range)",
         "uk": "відтиснення рейки (гребінь змістив головку рейки вбік більш ніж на 16 мм: "
               "ширина колії збільшилася понад межі застосовності моделі)"},
+    # contact.model: climb: the wheel derailed in the simulation (a result, and a violation)
+    "event_derailed": {"en": "derailment (the wheel left its rail)",
+                       "uk": "схід колеса з рейки"},
+    "event_derailed_flange_climb": {
+        "en": "derailment by flange climb (the flange tip passed its rail's crown)",
+        "uk": "схід з рейки вкочуванням гребеня (вершина гребеня перейшла верх головки "
+              "рейки)"},
+    "event_derailed_wheel_drop": {
+        "en": "derailment by wheel drop (the wheel fell off its rail into the track)",
+        "uk": "схід з рейки провалом колеса (колесо впало з рейки всередину колії)"},
     "event_at": {"en": "{what} at x = {x}, t = {t}, {where}",
                  "uk": "{what} при x = {x}, t = {t}, {where}"},
     "warn_verdict_creep": {
@@ -1500,10 +1510,16 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
         "en": "{k} criterion result(s) undetermined: {names}.",
         "uk": "Не визначено результатів за критеріями: {k} ({names})."},
     "v_reason_derailed": {
-        "en": "The simulation followed the wheel to its derailment: {event}; nothing after it "
-              "is computed.",
-        "uk": "Розрахунок простежив колесо до його сходу з рейки: {event}; після цього нічого "
-              "не обчислюється."},
+        "en": "The wheel derailed in the simulation: {event}. A derailment is a violation: the "
+              "derailed wheel's criteria count as violated. The simulation followed the wheel "
+              "to its derailment and stopped there; nothing after it is computed.",
+        "uk": "Колесо зійшло з рейки в моделюванні: {event}. Схід з рейки є порушенням: "
+              "критерії колеса, що зійшло з рейки, вважаються невиконаними. Розрахунок "
+              "простежив колесо до сходу з рейки й зупинився там; після цього нічого не "
+              "обчислюється."},
+    "v_first_event_derailed": {
+        "en": "the wheel derailed (a violation, not a limit of the model): {event}",
+        "uk": "колесо зійшло з рейки (порушення, а не межа застосовності моделі): {event}"},
     "v_reason_event": {
         "en": "The model left its range of validity: {event}; nothing after it is evaluated.",
         "uk": "Модель вийшла за межі застосовності: {event}; після цього нічого не "
@@ -1624,6 +1640,16 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
               "НЕ ВИЗНАЧЕНО{reason}."},
     "s_undetermined_reason": {"en": ": {reason} (as recorded)",
                               "uk": ": {reason} (як записано, англійською)"},
+    "validity_derailed": {
+        "en": "The simulation followed the wheel to its derailment (contact.model: climb, the "
+              "contact of large wheel motion): the derailment below is a result and a "
+              "violation, not the model leaving its range. The criteria are evaluated on the "
+              "stretch before it, and the derailed wheel counts as violated.",
+        "uk": "Розрахунок простежив колесо до його сходу з рейки (contact.model: climb, "
+              "контакт великих переміщень колеса): наведений нижче схід з рейки є результатом "
+              "і порушенням, а не виходом моделі за межі застосовності. Критерії оцінено на "
+              "ділянці до нього, а колесо, що зійшло з рейки, вважається таким, що не виконує "
+              "критерій."},
     "validity_events_cut": {
         "en": "The small-displacement model is NOT valid beyond the first event below: the "
               "criteria are evaluated on the stretch before it only, and a wheel that lifted "

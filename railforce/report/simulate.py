@@ -859,6 +859,9 @@ def run_verdict(summary: dict, *, contact=None, counts: tuple[int, int] | None =
 def event_text(e: dict, lang: Lang) -> str:
     """A validity event in words: what, where on the track and in time, which wheel."""
     key = f"event_{e.get('kind')}"
+    if e.get("kind") == "derailed":  # how: by flange climb or by wheel drop (its mode)
+        mode = f"{key}_{str(e.get('mode', '')).replace(' ', '_')}"
+        key = mode if mode in _texts() else key
     what = lang.t(key) if key in _texts() else str(e.get("kind"))
     ws = e.get("wheelset", "?")
     where = (lang.t("where_wheel", ws=ws, side=lang.t(e["wheel"]))
@@ -910,7 +913,8 @@ def verdict_texts(block: dict, lang: Lang, *, n_criteria: int) -> dict:
     recorded = [str(r) for r in block.get("reasons") or []]
     facts = []
     if first:
-        validity = t("v_first_event", event=event_text(first, L))
+        validity = t("v_first_event_derailed" if first.get("kind") == "derailed"
+                     else "v_first_event", event=event_text(first, L))
     elif block.get("model_valid") is None:
         validity = t("v_validity_unknown")
     else:
@@ -1036,8 +1040,11 @@ def _events(summary: dict, lang: Lang) -> dict:
     events = summary["events"]
     if not events:
         return {"state": "ok", "text": lang.t("validity_ok"), "events": []}
-    text = lang.t("validity_events_cut" if isinstance(summary.get("verdict"), dict)
-                  else "validity_events")
+    if any(e.get("kind") == "derailed" for e in events):  # the climb contact followed it
+        text = lang.t("validity_derailed")
+    else:
+        text = lang.t("validity_events_cut" if isinstance(summary.get("verdict"), dict)
+                      else "validity_events")
     return {"state": "invalid", "text": text, "events": [event_text(e, lang) for e in events]}
 
 
