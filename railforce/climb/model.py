@@ -417,6 +417,68 @@ def _edge_share(p_end, g_out):
 
 
 @jit
+def _silhouette_edge(Wk, Rk, w0, hw, nw, datum, sy, cph, sps, z, u0, hu, nu, ke, m, p_m):
+    """A region's end at the silhouette's end ``ke`` (0: the flange tip, ``nw - 1``: the
+    field-side edge), its last grid point ``m`` inside it penetrating by ``p_m``: the share
+    of a grid step (as :func:`_edge_share`'s) of the penetration's linear interpolant from
+    ``m`` to the edge, the edge's own penetration (0 if it does not penetrate; then the
+    share ends where the interpolant reaches zero) and its distance from ``m`` [m]."""
+    ye = w0 + ke * hw
+    b = Wk[_W_BE, ke]
+    u_e = (datum + ye) * cph - b * sps + sy
+    d = abs(u_e - (u0 + m * hu))
+    if d > hu:
+        d = hu
+    t = (u_e - u0) / hu
+    if t < 0.0:
+        t = 0.0
+    if t > nu - 1:
+        t = nu - 1.0
+    k = int(t)
+    if k > nu - 2:
+        k = nu - 2
+    f = t - k
+    zr = Rk[_R_Z, k] * (1.0 - f) + Rk[_R_Z, k + 1] * f
+    p_e = zr - ((datum + ye) * sps + b * cph + z)
+    if p_e <= 0.0:
+        return d / hu * p_m / (p_m - p_e), 0.0, d
+    return d / hu * (1.0 + p_e / p_m), p_e, d
+
+
+#: Two nodes of a region's quadrature count as alike (:func:`_similar`) when their normals
+#: differ by less than this angle [rad] and their strips' stiffness by less than
+#: SIMILAR_RATIO.
+SIMILAR_ANGLE = math.radians(1.0)
+SIMILAR_RATIO = 1.05
+_SIMILAR_COS = math.cos(SIMILAR_ANGLE)
+
+
+@jit
+def _similar(qa, qb):
+    """Whether two strips (:func:`_strip`) are alike enough to interpolate between."""
+    fa = qa[5]
+    fb = qb[5]
+    if not (fa > 0.0 and fb > 0.0):
+        return False
+    if fa > SIMILAR_RATIO * fb or fb > SIMILAR_RATIO * fa:
+        return False
+    return qa[0] * qb[0] + qa[1] * qb[1] >= _SIMILAR_COS * fa * fb
+
+
+@jit
+def _weight(m, i, j, e_lo, e_hi):
+    """The trapezoid's weight of grid point ``m`` in region ``i..j`` with the shares
+    ``e_lo``, ``e_hi`` of a step beyond its ends."""
+    if i == j:
+        return 0.5 * (e_lo + e_hi)
+    if m == i:
+        return 0.5 * (1.0 + e_lo)
+    if m == j:
+        return 0.5 * (1.0 + e_hi)
+    return 1.0
+
+
+@jit
 def _next_node(m, j):
     """The node of a region's quadrature after grid point ``m`` (the next multiple of
     QUAD_STRIDE, or the region's end ``j``)."""
@@ -586,6 +648,19 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
         # GAP_STRIDE-th grid point and at i and j (:func:`_strip`), linear between them
         e_lo = _edge_share(-gbuf[i], gbuf[i - 1]) if i > 0 else 0.0
         e_hi = _edge_share(-gbuf[j], gbuf[j + 1]) if j + 1 < nu else 0.0
+        # a region ending where the wheel's silhouette ends (its field-side edge, or its
+        # flange tip) inside the rail: integrated to the edge, which is a corner of the wheel
+        # (:func:`_silhouette_edge`)
+        pe_lo = 0.0
+        pe_hi = 0.0
+        d_lo = 0.0
+        d_hi = 0.0
+        if i > 0 and not gbuf[i - 1] < math.inf:
+            e_lo, pe_lo, d_lo = _silhouette_edge(Wk, Rk, w0, hw, nw, datum, sy, cph, sps, z, u0, hu,
+                                           nu, 0, i, -gbuf[i])
+        if j + 1 < nu and not gbuf[j + 1] < math.inf:
+            e_hi, pe_hi, d_hi = _silhouette_edge(Wk, Rk, w0, hw, nw, datum, sy, cph, sps, z, u0, hu,
+                                           nu, nw - 1, j, -gbuf[j])
         sw = 0.0
         s_fy = 0.0
         s_fz = 0.0
@@ -609,6 +684,7 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
                         sb, sl, yd, zd, wx, wy, wz, ryd, rzd, prm[11])
         sp = -1          # the node before sa (none yet)
         qp = qa
+        q_i = qa
         while True:
             sc = -1
             qc = qa
@@ -616,22 +692,44 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
                 sc = _next_node(sb, j)
                 qc = _strip(Wk, Rk, w0, hw, nw, datum, r0, sy, cph, sph, sps, sgn, hz, u0,
                             hu, sc, sl, yd, zd, wx, wy, wz, ryd, rzd, prm[11])
-            # the third node of this piece's quadratic: the next one, else the one before
+            # the third node of this piece's quadratic: the next one, else the one before;
+            # linear where the three differ more than _similar allows, and every point of
+            # the piece its own strip where its two ends do (a flange root, an edge)
             s3 = sc if sc >= 0 else sp
             q3 = qc if sc >= 0 else qp
             end = sb + 1 if sb == j else sb
+            if sb > sa and not _similar(qa, qb):
+                for m in range(sa, end):
+                    p = -gbuf[m]
+                    w = _weight(m, i, j, e_lo, e_hi)
+                    qm = _strip(Wk, Rk, w0, hw, nw, datum, r0, sy, cph, sph, sps, sgn, hz, u0,
+                                hu, m, sl, yd, zd, wx, wy, wz, ryd, rzd, prm[11])
+                    wp = w * p
+                    s_fy += qm[0] * wp
+                    s_fz += qm[1] * wp
+                    s_mx += qm[2] * wp
+                    s_my += qm[3] * wp
+                    s_mz += qm[4] * wp
+                    sw += qm[5] * wp
+                    s_u += qm[6] * wp
+                    s_a += qm[7] * wp
+                    s_b += qm[8] * wp
+                    energy += qm[9] * wp * p
+                    if p > pmax:
+                        pmax = p
+                if sb >= j:
+                    break
+                sp, qp = sa, qa
+                sa, qa = sb, qb
+                sb, qb = sc, qc
+                continue
+            if s3 >= 0 and not (_similar(qa, q3) and _similar(qb, q3)):
+                s3 = -1
             pa = pb = p3 = 0.0
             ea = eb = e3 = 0.0
             for m in range(sa, end):
                 p = -gbuf[m]
-                if i == j:
-                    w = 0.5 * (e_lo + e_hi)
-                elif m == i:
-                    w = 0.5 * (1.0 + e_lo)
-                elif m == j:
-                    w = 0.5 * (1.0 + e_hi)
-                else:
-                    w = 1.0
+                w = _weight(m, i, j, e_lo, e_hi)
                 if sb == sa:
                     la, lb, l3 = 1.0, 0.0, 0.0
                 elif s3 < 0:
@@ -665,6 +763,28 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
             sp, qp = sa, qa
             sa, qa = sb, qb
             sb, qb = sc, qc
+        # the edge's force: the elastic energy sum c p^2 du ends at the edge, which moves with
+        # the wheel along u: -d/du_edge of it, c p_edge^2, along u (away from the rail's
+        # material), at the edge's point
+        for end in range(2):
+            pe = pe_lo if end == 0 else pe_hi
+            if pe > 0.0:
+                ke = 0 if end == 0 else nw - 1
+                ce = (q_i[9] if end == 0 else qb[9]) / hu
+                fe = (ce * pe * pe) * (1.0 if end == 0 else -1.0) * sgn
+                # the energy of the step to the edge as the trapezoid of p^2 (the weights
+                # took p_m's times the trapezoid of p): continuous as the edge crosses a
+                # grid point
+                pm = -gbuf[i] if end == 0 else -gbuf[j]
+                energy += ce * (d_lo if end == 0 else d_hi) * pe * (pe - pm) * 0.5
+                py0 = sgn * (datum + w0 + ke * hw)
+                pz = py0 * sph + Wk[_W_BE, ke] * cph
+                xc = sgn * sl * (Wk[_W_R, ke] * Wk[_W_SLOPE_P, ke] - (datum + Wk[_W_YW, ke]))
+                s_fy += fe
+                s_mx += -pz * fe
+                s_mz += xc * fe
+                sw += abs(fe)
+                s_u += abs(fe) * (sy + py0 * cph - Wk[_W_BE, ke] * sps)
         n_tot = sw
         Fy = s_fy
         Fz = s_fz
