@@ -186,30 +186,35 @@ DERAILED = 3
 @jit_leaf
 def _on_climb(cases, P):
     """Whether a case of the group is on the climb contact (contact.model: climb), whose
-    derailed test runs after each accepted step. The other models skip the test's call: a
-    call of this njit function (it takes ``P`` and the scratch, about 50 arrays, each counted
-    on entry and exit: docs/performance.md, section 5) after every accepted step cost 4-5 % of
-    the benchmark's case on the conicity model, where the test has nothing to do."""
+    derailed test runs after each accepted step. The other models skip the test's call: as
+    an njit function (it takes ``P`` and the scratch, about 50 arrays, each reference-counted
+    on entry and exit: docs/performance.md, section 5) it cost 4-5 % of the benchmark's case
+    on the conicity model, where the test has nothing to do."""
     for g in range(cases.size):
         if P.wsp[cases[g], 0, _CSET] >= 0.0:
             return True
     return False
 
 
-@njit
-def _derailed(cases, t, X, P, sc, stats, k, tmp):
-    """Index (in the group) of the first case on the climb contact in which a flange tip is
-    above its rail's crown at ``t``, -1 if none; the wheelset, the side and the output index
-    ``k`` being integrated toward go to ``stats[8:11]``. (Through _group_rhs, one case at a
-    time: no other inlined copy of the kernel.)"""
+@jit_leaf
+def _derailed(cases, t, X, P, sc, stats, k, tmp, evaluate):
+    """Index (in the group) of the first case on the climb contact in which a wheel has
+    derailed at ``t`` (a positive margin, railforce.climb.vehicle.wheelset_climb), -1 if none;
+    the wheelset, the side and the output index ``k`` being integrated toward go to
+    ``stats[8:11]``. The margins are each case's from its last evaluation (``sc[15]``, per
+    case): dopri5's last stage is evaluated at the accepted state (FSAL), so it passes
+    ``evaluate=False``; RK4 (``evaluate=True``) evaluates the state ``X`` first, through
+    _group_rhs (one case at a time: no other inlined copy of the kernel)."""
     margin = sc[15]
     for g in range(cases.size):
-        if P.wsp[cases[g], 0, _CSET] < 0.0:
+        c = cases[g]
+        if P.wsp[c, 0, _CSET] < 0.0:
             continue
-        _group_rhs(cases[g:g + 1], t, X[g:g + 1], P, tmp, sc)
+        if evaluate:
+            _group_rhs(cases[g:g + 1], t, X[g:g + 1], P, tmp, sc)
         for i in range(P.nws):
             for j in range(2):
-                if margin[i, j] > 0.0:
+                if margin[c, i, j] > 0.0:
                     stats[8] = i
                     stats[9] = j
                     stats[10] = k
@@ -290,8 +295,8 @@ def _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit
                 bad = _bad_case(X, limit)
                 if bad >= 0:
                     return _fail(stats, state, 1, bad, t, h)
-                if climb:
-                    bad = _derailed(cases, t, X, P, sc, stats, k, Xi[:1])
+                if climb:  # the margins of stage 6, evaluated at the accepted X (FSAL)
+                    bad = _derailed(cases, t, X, P, sc, stats, k, Xi[:1], False)
                     if bad >= 0:
                         return _fail(stats, state, DERAILED, bad, t, h)
                 factor = min(5.0, 0.9 * err**-0.2) if err > 0 else 5.0
@@ -352,7 +357,7 @@ def _rk4_chunk(cases, t_out, k0, k1, X, K, state, h0, limit, P, store, peaks, t_
                 if bad >= 0:
                     return _fail(stats, state, 1, bad, t, 0.0)
                 if climb:
-                    bad = _derailed(cases, t, X, P, sc, stats, k, Xs[:1])
+                    bad = _derailed(cases, t, X, P, sc, stats, k, Xs[:1], True)
                     if bad >= 0:
                         return _fail(stats, state, DERAILED, bad, t, 0.0)
             t = t_out[k]

@@ -270,11 +270,13 @@ def scratch(P):
             # [t0, S0, t1, S1]: the first guess of the next one's wheel loads
             # (wheel.wheelset_contact); nan: none yet
             np.full((P.cp.shape[0], nws, 4), np.nan),
-            # the climb contact: the gap on a rail's grid, each wheel's contact regions, each
-            # wheel's flange tip height above its rail's crown (the derailed test), and the
-            # rail heads' displacements, rates and the wheels' lateral contact forces
-            # (one array, read back by climb_buffers: every field costs on every call)
-            np.zeros(P.cli[2] + 2 * MAX_POINTS * N_REC + 6), np.zeros((nws, 2)))
+            # the climb contact: the gap on a rail's grid, each wheel's contact regions, and
+            # the rail heads' displacements, rates and the wheels' lateral contact forces (one
+            # array, read back by climb_buffers: every field costs on every call); per case,
+            # each wheel's derailed margin (the flange tip's height above its rail's crown, or
+            # the wheel's edge inside its gauge point) at the case's last evaluation: the
+            # integrator's derailed test reads dopri5's last stage's (kernel._derailed)
+            np.zeros(P.cli[2] + 2 * MAX_POINTS * N_REC + 6), np.zeros((P.cp.shape[0], nws, 2)))
 
 
 @jit_leaf
@@ -520,7 +522,7 @@ def case_eval(c, t, x, P, sc, full):
                 c_w, c_r, c_m, c_n, c_h, cp[_CLP:], x[iy],
                 wp[_Z0] + x[iz], wp[_PHI0] + x[iph], x[ipsi], x[nf + iy], x[nf + iz],
                 x[nf + iph], psid, v / wp[_RS], eta[i], vel[i], crail[0], crail[1], cgap,
-                crec, wp[_Z0], wp[_PHI0], wout, i, full, margin[i], crail[2])
+                crec, wp[_Z0], wp[_PHI0], wout, i, full, margin[c, i], crail[2])
             qdd[iy] += f_y
             qdd[iz] += f_z - wp[_FZ0]  # the static loads balance gravity and the preloads
             qdd[iph] += m_x - wp[_MX0]
