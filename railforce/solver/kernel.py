@@ -154,12 +154,11 @@ def _bad_case(X, limit):
 
 
 @njit
-def _record(k, k0, t, cases, X, P, store, peaks, t_start, sc):
-    """After output ``k``: keep the states (if ``store``) and update the running extremes."""
-    if store.shape[0] > 0:
-        store[k - k0] = X
-    if peaks.shape[0] == 0:
-        return
+def _record(t, cases, X, P, peaks, t_start, sc):
+    """At an output time: update the running extremes. The integrators call it only when
+    there are extremes to keep: a call of this njit function reference-counts ``P`` and the
+    scratch (about 50 arrays, docs/performance.md section 5), 1-2 % of the benchmark's case
+    when it was called at every output time to store the states."""
     outs = np.empty((len(PEAK_FIELDS), P.nws, 2))
     for g in range(cases.size):
         if t < t_start[g]:
@@ -309,7 +308,10 @@ def _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit
                 h = h_try * max(0.2, 0.9 * err**-0.2)
                 if h < 1e-12:
                     return _fail(stats, state, 2, -1, t, h)
-        _record(k, k0, t, cases, X, P, store, peaks, t_start, sc)
+        if store.shape[0] > 0:
+            store[k - k0] = X
+        if peaks.shape[0] > 0:
+            _record(t, cases, X, P, peaks, t_start, sc)
     state[0] = t
     state[1] = h
     return 0
@@ -361,7 +363,10 @@ def _rk4_chunk(cases, t_out, k0, k1, X, K, state, h0, limit, P, store, peaks, t_
                     if bad >= 0:
                         return _fail(stats, state, DERAILED, bad, t, 0.0)
             t = t_out[k]
-        _record(k, k0, t, cases, X, P, store, peaks, t_start, sc)
+        if store.shape[0] > 0:
+            store[k - k0] = X
+        if peaks.shape[0] > 0:
+            _record(t, cases, X, P, peaks, t_start, sc)
     state[0] = t
     return 0
 
