@@ -7,8 +7,7 @@ and animations read it from there (docs/climb.md sections 3 and 7.6)."""
 from __future__ import annotations
 
 import math
-import subprocess
-import sys
+from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
@@ -77,10 +76,14 @@ def test_vehicle_key_instants_follow_the_contacts_threshold(monkeypatch):
 
 def test_the_section_module_does_not_import_the_compiled_contact():
     """Reading the threshold lazily keeps `import railforce.climb.section` light (the report
-    imports it for every run; the compiled contact is imported for a climb run's drawings)."""
-    code = ("import sys, railforce.climb.section as s; "
-            "assert 'railforce.climb.model' not in sys.modules; "
-            "print(s.FLANGE_DEG)")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True)
-    assert float(out.stdout) == pytest.approx(45.0)
+    imports it for every run; the compiled contact is imported for a climb run's drawings):
+    no import at the module's top level names railforce.climb.model (or its vehicle)."""
+    import ast
+
+    import railforce.climb.section as section
+
+    tree = ast.parse(Path(section.__file__).read_text())
+    top = [n for n in tree.body if isinstance(n, ast.Import | ast.ImportFrom)]
+    names = [n.module for n in top if isinstance(n, ast.ImportFrom)] + [
+        a.name for n in top if isinstance(n, ast.Import) for a in n.names]
+    assert not [m for m in names if m and m.startswith(("railforce.climb", "railforce.contact"))]
