@@ -157,8 +157,8 @@ def _bad_case(X, limit):
 def _record(t, cases, X, P, peaks, t_start, sc):
     """At an output time: update the running extremes. The integrators call it only when
     there are extremes to keep: a call of this njit function reference-counts ``P`` and the
-    scratch (about 50 arrays, docs/performance.md section 5), 1-2 % of the benchmark's case
-    when it was called at every output time to store the states."""
+    scratch (about 50 arrays, docs/performance.md section 5): about 3 % of the benchmark's
+    case when it was called at every output time to store the states."""
     outs = np.empty((len(PEAK_FIELDS), P.nws, 2))
     for g in range(cases.size):
         if t < t_start[g]:
