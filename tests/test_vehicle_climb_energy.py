@@ -183,7 +183,7 @@ def test_free_run_conserves_energy(conservative):
     """No friction, no damping: over 20 ms from the perturbed start (28.8 J above the static
     state; the wheelsets bounce on their Hertz contacts at about 210 Hz, the rail heads swing
     at about 130 Hz, so the contact's elastic energy swings by several joules) the energy stays
-    within 2e-4 of the perturbation's (measured: 5e-5 over 50 ms at the simulation's rtol
+    within 2e-4 of the perturbation's (measured: 4.3e-5 over 50 ms at the simulation's rtol
     1e-6; docs/validation.md 1k), while the parts exchange far more than that."""
     model = conservative
     X0 = _start(model, MOVES, RATES)
@@ -220,8 +220,8 @@ def test_long_free_run_conserves_energy(conservative):
     springs, about 8 Hz without creep, one of the bogies' at about 2 Hz) at the simulation's
     default tolerances (rtol 1e-6):
     the energy stays within 1e-3 of the perturbation's and does not grow (the mean of the
-    last tenth within 1e-3 of the first tenth's). Measured: at most +13.8 mJ (4.8e-4 of
-    28.8 J), +24.5 mJ/s; at rtol 1e-8 at most 1.5 mJ: the rest of the drift at 1e-6 is the
+    last tenth within 1e-3 of the first tenth's). Measured: at most +7.6 mJ (2.6e-4 of
+    28.8 J), +12.6 mJ/s; at rtol 1e-8 at most 1.9 mJ: the rest of the drift at 1e-6 is the
     integrator's (docs/validation.md 1k)."""
     model = conservative
     X0 = _start(model, MOVES, RATES)
