@@ -348,15 +348,19 @@ def _maxima(run, vehicle) -> tuple[list[WheelsetMaxima], list[str]]:
 
 
 def climb_creep_limit(case) -> float:
-    """The largest creep force over ``mu N`` the climb contact's creep law gives a region:
-    FASTSIM on its ``n`` x ``n`` grid (railforce.contact.fastsim.creep_fastsim) bounds each
-    element's traction by ``mu`` times the Hertzian pressure at the element's midpoint, so a
-    fully sliding region carries ``mu`` times the midpoint sum of the pressure, which is not
-    ``N`` exactly (1.0024 N on the contact's 16 x 16 grid, 1.0006 N on 32 x 32); Polach's
-    method saturates at ``mu N``."""
+    """The largest creep force over ``mu N`` the climb contact's creep law gives a region
+    (``case``: a case on ``contact.model: climb``, or its ``contact``): FASTSIM on its ``n`` x
+    ``n`` grid (railforce.contact.fastsim.creep_fastsim) bounds each element's traction by
+    ``mu`` times the Hertzian pressure at the element's midpoint, so a fully sliding region
+    carries ``mu`` times the midpoint sum of the pressure, which is not ``N`` exactly (1.0024
+    N on the contact's 16 x 16 grid, 1.0006 N on 32 x 32); Polach's method saturates at
+    ``mu N``."""
+    from types import SimpleNamespace
+
     from railforce.climb.vehicle import _setup_of
 
-    st = _setup_of(case)
+    contact = getattr(case, "contact", case)   # the setup's creep method and grid only
+    st = _setup_of(SimpleNamespace(contact=contact, speed=getattr(case, "speed", 0.0)))
     if st.creep != "fastsim":
         return 1.0
     n = int(st.fastsim_grid)

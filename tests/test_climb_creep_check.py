@@ -113,3 +113,23 @@ def test_climb_runs_verdicts_are_not_flagged_as_on_the_linear_law():
     assert run.evaluation.creep_check == ()
     assert not any("linear creep law" in w or "linear law" in w
                    for w in run.evaluation.warnings)
+
+
+def test_the_report_does_not_warn_of_the_saturated_treads(saturated):
+    """The report rebuilds its warnings from summary.json: a climb run's saturated treads (at
+    FASTSIM's own bound, above 1 by its grid's 0.24 %) are not said to exceed friction, in
+    either language; a value above that bound is."""
+    import copy
+
+    from railforce.report.i18n import Lang
+    from railforce.report.simulate import _warnings
+
+    run, _ = saturated
+    summary = run.summary
+    over = copy.deepcopy(summary)
+    over["wheelsets"][0]["wheels"]["left"]["creep_to_friction_max"] = 1.01
+    for code in ("en", "uk"):
+        lang = Lang(code)
+        base = _warnings(summary, lang, run.case.contact)
+        assert len(_warnings(over, lang, run.case.contact)) == len(base) + 1
+        assert not any(lang.num(1.0, 2) in w for w in base)

@@ -1015,10 +1015,15 @@ def _warnings(summary: dict, lang: Lang, contact) -> list[str]:
         out.append(lang.t("warn_accuracy",
                           dev=lang.pct(check["max_relative_change_of_peak_forces"], 2),
                           tol=lang.pct(check["tolerance"], 1)))
+    limit = 1.0  # on the climb contact, each region against FASTSIM's own bound of mu N
+    if getattr(contact, "model", None) == "climb":
+        from railforce.evaluation import climb_creep_limit
+
+        limit = climb_creep_limit(contact)
     for ws in summary["wheelsets"]:
         for side, w in ws["wheels"].items():
             where = lang.t("where_wheel", ws=ws["name"], side=lang.t(side))
-            if w.get("creep_to_friction_max", 0.0) > 1.0 + CREEP_FRICTION_TOLERANCE:
+            if w.get("creep_to_friction_max", 0.0) > limit + CREEP_FRICTION_TOLERANCE:
                 ratio = lang.num(w["creep_to_friction_max"], 2)
                 sat_key = f"sat_short_{contact.saturation}"
                 if contact.saturation == "none" or sat_key not in _texts():
