@@ -269,6 +269,19 @@ def test_one_search_answers_every_criterion_and_compares(climb_search):
             "wheel_unloading.decided_by_derailment"} <= set(rows[0])
 
 
+def test_a_derailment_is_the_answer_not_the_model_leaving_its_range(climb_search):
+    """On the climb contact the derailed event is what the search looks for: the bracket's
+    upper end, a derailed run, is not said to rest on a run outside the model's range (the
+    climb contact followed the wheel there), for the derailed answer or any other."""
+    res, _, out = climb_search
+    saved = json.loads((out / "search.json").read_text())
+    said = ("the model left its range (derailed", "left the model's range")
+    for answer in [saved, *saved["criteria"]]:
+        assert answer["validity"]["outside_model_range"] is False
+        assert not any(w in n for n in answer.get("notes", []) for w in said)
+    assert not any(w in n for n in res.notes for w in said)
+
+
 @pytest.mark.parametrize("lang", ["en", "uk"])
 def test_the_report_says_how_conservative_each_criterion_was(climb_search, lang):
     res, _, out = climb_search

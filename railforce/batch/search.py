@@ -290,6 +290,14 @@ def _fmt_value(v: float | None, unit: str) -> str:
     return f"{v:.6g} {unit}" if unit and unit != "-" else f"{v:.6g}"
 
 
+def _left_range(ev: dict) -> bool:
+    """Whether an evaluation's first event ended the model's range: a ``derailed`` event
+    (contact.model: climb) does not, the climb contact followed the wheel there and the
+    event is the result (docs/climb.md section 7)."""
+    first = ev.get("first_event")
+    return bool(first) and not (isinstance(first, dict) and first.get("kind") == "derailed")
+
+
 def _flags_text(ev: dict) -> list[str]:
     """Sentences for the validity flags of one evaluation."""
     out = []
@@ -298,7 +306,7 @@ def _flags_text(ev: dict) -> list[str]:
         out.append("its verdict rests on creep forces above mu Q" +
                    (f" (up to {ratio:.3g} x mu Q)" if ratio else "") +
                    " under a linear creep law without saturation")
-    if ev.get("first_event"):
+    if _left_range(ev):
         out.append(f"the model left its range ({_event_text(ev['first_event'])})")
     elif ev.get("status") == "failed":
         out.append("the run failed")
@@ -314,8 +322,7 @@ def _search_validity(status: str, passing_ev: dict | None, upper_ev: dict | None
         governing = [(e, role) for e, role in ((passing_ev, "passing"), (upper_ev, "upper"))
                      if e is not None]
     creep = any(bool(e.get("creep_above_friction")) for e, _ in governing)
-    outside = any(e.get("first_event") is not None or e.get("status") == "failed"
-                  for e, _ in governing)
+    outside = any(_left_range(e) or e.get("status") == "failed" for e, _ in governing)
     notes = []
     if status == "not_violated":
         n_creep = sum(bool(e.get("creep_above_friction")) for e in evaluations)
@@ -446,12 +453,19 @@ def _answer(criterion: str, found: Bracket, ordered: list[dict], u: str, tol: fl
         failed = sum(e["status"] == "failed" for e in views)
         own.append(f"{counts['undetermined']} of {len(views)} evaluation(s) are "
                    f"undetermined ({failed} failed; see evaluations.csv)")
-    events = [e for e in views if e.get("first_event") and e["state"] == "violated"]
+    events = [e for e in views if _left_range(e) and e["state"] == "violated"]
     if events:
         own.append(f"{len(events)} violated evaluation(s) left the model's range (e.g. "
                    f"{_event_text(events[0]['first_event'])} at "
                    f"{_fmt_value(events[0]['value'], u)}): a validity event is a "
                    "violation, never a pass")
+    derailed = [e for e in views if e["state"] == "violated" and e.get("first_event")
+                and not _left_range(e)]
+    if derailed and criterion != "derailed":
+        own.append(f"{len(derailed)} violated evaluation(s) derailed (e.g. "
+                   f"{_event_text(derailed[0]['first_event'])} at "
+                   f"{_fmt_value(derailed[0]['value'], u)}): the derailed wheel's criteria "
+                   "are violated, as a lifted wheel's (Y/Q = inf)")
     if status == "violated_at_low":
         own.append("the lowest scanned value already violates the criterion: the "
                    "crossing is below the range; lower 'low'")
