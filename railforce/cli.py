@@ -212,7 +212,9 @@ def _maxima_table(summary: dict):
 
     title = f"{summary['case']['name']}  (maxima after the run-in"
     first = (summary.get("verdict") or {}).get("first_event")
-    if first:
+    if first and first.get("kind") == "derailed":  # contact.model: climb: a violation
+        title += f"; the wheel derailed at x = {first['x_m']:.2f} m: the simulation stopped there"
+    elif first:
         title += (f"; the model left its range at x = {first['x_m']:.2f} m: values after it "
                   "describe nothing")
     table = Table(title=title + ")", title_justify="left")

@@ -122,7 +122,11 @@ class Verdict:
         violated = [c for c in governing if c.state == "violated"]
         undetermined = [c for c in governing if c.state == "undetermined"]
         reasons = []
-        if self.first_event is not None:
+        if self.first_event is not None and self.first_event["kind"] == "derailed":
+            # contact.model: climb followed the wheel off its rail: a violation, not a limit
+            reasons.append("the wheel derailed in the simulation (a violation): "
+                           + self.first_event["message"] + "; nothing after it is computed")
+        elif self.first_event is not None:
             reasons.append("the model left its range: " + self.first_event["message"]
                            + "; nothing after it is evaluated")
         for c in violated:

@@ -75,3 +75,29 @@ def test_other_events_keep_the_models_range():
         reasons = " ".join(verdict_texts(block, lang, n_criteria=1)["reasons"])
         assert lang.t("v_reason_event", event=event_text(lift, lang)) in reasons
         assert any(w in _events(summary, lang)["text"] for w in NOT_SAID[code])
+
+
+def test_the_recorded_verdict_reason_of_a_derailment():
+    """summary.json's verdict.reasons (which the report quotes as recorded) say the wheel
+    derailed, a violation, not that the model left its range; a wheel lift still does."""
+    from railforce.verdict import Verdict
+
+    reasons = Verdict([], [], {}, DROP).block()["reasons"]
+    assert reasons[0].startswith("the wheel derailed in the simulation (a violation): ")
+    assert "left its range" not in reasons[0] and DROP["message"] in reasons[0]
+    lift = dict(DROP, kind="wheel_lift", message="wheel lift")
+    assert Verdict([], [], {}, lift).block()["reasons"][0].startswith(
+        "the model left its range")
+
+
+@pytest.mark.parametrize("code", ["en", "uk"])
+def test_a_batch_report_row_of_a_derailed_case(code):
+    """The batch report's reason for a case whose run derailed."""
+    from railforce.report.batch import _Case
+
+    lang = Lang(code)
+    case = _Case({"index": 0, "status": "done"}, {}, [], lang)
+    case.event, case.state = DROP, "violated"
+    text = case.reason_text([], lang)
+    assert VIOLATION[code] in text
+    assert not any(w in text for w in NOT_SAID[code])

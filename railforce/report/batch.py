@@ -429,8 +429,9 @@ class _Case:
                and registry.decides_verdict(k)]  # an informative criterion is no reason
         if bad:
             parts.append(t("b_reason_violated", names=", ".join(_short(k, lang) for k in bad)))
-        if self.event:
-            parts.append(t("b_reason_event", event=_event_short(self.event, lang)))
+        if self.event:  # a derailment on the climb contact is a violation, not a limit
+            parts.append(t("b_reason_derailed" if self.event.get("kind") == "derailed"
+                           else "b_reason_event", event=_event_short(self.event, lang)))
         if self.state == "none":
             parts.append(t("b_reason_none"))
         if self.state == "undetermined" and not self.event:

@@ -1709,6 +1709,8 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
     "b_col_reason": {"en": "reason", "uk": "причина"},
     "b_reason_violated": {"en": "violated: {names}", "uk": "не виконано: {names}"},
     "b_reason_failed": {"en": "the run failed: {error}", "uk": "розрахунок не вдався: {error}"},
+    "b_reason_derailed": {"en": "the wheel derailed in the simulation (a violation): {event}",
+                          "uk": "колесо зійшло з рейки в моделюванні (порушення): {event}"},
     "b_reason_event": {"en": "the model left its range: {event}",
                        "uk": "модель вийшла за межі застосовності: {event}"},
     "b_reason_none": {"en": "no criterion was evaluated", "uk": "жоден критерій не оцінювався"},
