@@ -103,9 +103,10 @@ def test_region_force_is_the_sum_over_every_point():
     """Without friction and damping the vertical force of a region is the line load summed
     over every grid point, each with its own Hertz stiffness (c = (3/8) cos(delta) sqrt(rho)
     d1^-1.5 per unit of vertical penetration, docs/climb.md section 2; the trapezoid to the
-    gap's zeros beyond the end points): the kernel's quadrature (every 8th point,
-    quadratic between, or point by point where the strips differ) within 0.2 %, on tread and
-    flange (measured: 0.00-0.12 %)."""
+    gap's zeros beyond the end points): the kernel's quadrature (every 2nd point, linear
+    between) within 0.5 % of the load, vertically and laterally, on tread and flange
+    (measured: 0.00-0.12 % vertically, up to 0.33 % laterally on a flange root; every 8th
+    point gave 1.4 %)."""
     p = _prepared(friction_tread=0.0, friction_flange=0.0, damping=0.0)
     hz = p.hertz
     gbuf = np.empty(int(p.nu.max()))
@@ -149,8 +150,8 @@ def test_region_force_is_the_sum_over_every_point():
             total_z += q.sum()
             total_y += (-sgn * np.tan(delta[i:j + 1]) * q).sum()
             m += 1
-        assert fz == pytest.approx(total_z, rel=2e-3)
-        assert fy == pytest.approx(total_y, rel=2e-3, abs=2e-3 * total_z)
+        assert fz == pytest.approx(total_z, rel=5e-3)
+        assert abs(fy - total_y) < 5e-3 * total_z
 
 
 def test_wheel_edge_on_the_gauge_corner_is_pushed_off_it():

@@ -65,8 +65,10 @@ N_WHEEL_ROWS, N_RAIL_ROWS = 7, 4
 #: The gap is searched on every GAP_STRIDE-th point of the rail's grid first.
 GAP_STRIDE = 8
 #: A region's load per unit of penetration is evaluated on every QUAD_STRIDE-th point of the
-#: rail's grid (and at the region's ends), linear between them.
-QUAD_STRIDE = 8
+#: rail's grid (and at the region's ends), linear between them (docs/climb.md section 2:
+#: within 0.33 % of every point's own; every 8th point, twice as fast, was 1.4 % off on a
+#: flange root).
+QUAD_STRIDE = 2
 
 
 @dataclass(frozen=True)
@@ -445,26 +447,6 @@ def _silhouette_edge(Wk, Rk, w0, hw, nw, datum, sy, cph, sps, z, u0, hu, nu, ke,
     return d / hu * (1.0 + p_e / p_m), p_e, d
 
 
-#: Two nodes of a region's quadrature count as alike (:func:`_similar`) when their normals
-#: differ by less than this angle [rad] and their strips' stiffness by less than
-#: SIMILAR_RATIO.
-SIMILAR_ANGLE = math.radians(1.0)
-SIMILAR_RATIO = 1.05
-_SIMILAR_COS = math.cos(SIMILAR_ANGLE)
-
-
-@jit
-def _similar(qa, qb):
-    """Whether two strips (:func:`_strip`) are alike enough to interpolate between."""
-    fa = qa[5]
-    fb = qb[5]
-    if not (fa > 0.0 and fb > 0.0):
-        return False
-    if fa > SIMILAR_RATIO * fb or fb > SIMILAR_RATIO * fa:
-        return False
-    return qa[0] * qb[0] + qa[1] * qb[1] >= _SIMILAR_COS * fa * fb
-
-
 @jit
 def _weight(m, i, j, e_lo, e_hi):
     """The trapezoid's weight of grid point ``m`` in region ``i..j`` with the shares
@@ -645,7 +627,7 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
         # Hertz's stiffness of the local curvatures (a parabolic gap gives Hertz's N(d)),
         # integrated over the linear interpolant of p to its zeros beyond i and j; the load
         # per unit of p (the strip's stiffness, direction, lever arms, damping) at every
-        # GAP_STRIDE-th grid point and at i and j (:func:`_strip`), linear between them
+        # QUAD_STRIDE-th grid point and at i and j (:func:`_strip`), linear between them
         e_lo = _edge_share(-gbuf[i], gbuf[i - 1]) if i > 0 else 0.0
         e_hi = _edge_share(-gbuf[j], gbuf[j + 1]) if j + 1 < nu else 0.0
         # a region ending where the wheel's silhouette ends (its field-side edge, or its
@@ -672,97 +654,48 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
         s_b = 0.0
         pmax = 0.0
         # nodes: i, the multiples of QUAD_STRIDE inside, j; on each piece between two nodes
-        # the load per unit of p is the quadratic through its two ends and the next node
-        # (the last piece: the node before it), linear on a region of two nodes
+        # the load per unit of p is linear between its two ends, one fixed rule (a quadratic
+        # overshot across a flange root; switching to every point's strip where two nodes
+        # differ, or blending it in, made the error control reject 3-4 steps in 5 on a worn
+        # tread, against 1 in 3 so)
         sa = i
         qa = _strip(Wk, Rk, w0, hw, nw, datum, r0, sy, cph, sph, sps, sgn, hz, u0, hu, sa,
                     sl, yd, zd, wx, wy, wz, ryd, rzd, prm[11])
-        sb = _next_node(sa, j)
-        qb = qa
-        if sb > sa:
-            qb = _strip(Wk, Rk, w0, hw, nw, datum, r0, sy, cph, sph, sps, sgn, hz, u0, hu,
-                        sb, sl, yd, zd, wx, wy, wz, ryd, rzd, prm[11])
-        sp = -1          # the node before sa (none yet)
-        qp = qa
         q_i = qa
         while True:
-            sc = -1
-            qc = qa
-            if sb < j:
-                sc = _next_node(sb, j)
-                qc = _strip(Wk, Rk, w0, hw, nw, datum, r0, sy, cph, sph, sps, sgn, hz, u0,
-                            hu, sc, sl, yd, zd, wx, wy, wz, ryd, rzd, prm[11])
-            # the third node of this piece's quadratic: the next one, else the one before;
-            # linear where the three differ more than _similar allows, and every point of
-            # the piece its own strip where its two ends do (a flange root, an edge)
-            s3 = sc if sc >= 0 else sp
-            q3 = qc if sc >= 0 else qp
+            sb = _next_node(sa, j)
+            qb = qa
+            if sb > sa:
+                qb = _strip(Wk, Rk, w0, hw, nw, datum, r0, sy, cph, sph, sps, sgn, hz, u0, hu,
+                            sb, sl, yd, zd, wx, wy, wz, ryd, rzd, prm[11])
             end = sb + 1 if sb == j else sb
-            if sb > sa and not _similar(qa, qb):
-                for m in range(sa, end):
-                    p = -gbuf[m]
-                    w = _weight(m, i, j, e_lo, e_hi)
-                    qm = _strip(Wk, Rk, w0, hw, nw, datum, r0, sy, cph, sph, sps, sgn, hz, u0,
-                                hu, m, sl, yd, zd, wx, wy, wz, ryd, rzd, prm[11])
-                    wp = w * p
-                    s_fy += qm[0] * wp
-                    s_fz += qm[1] * wp
-                    s_mx += qm[2] * wp
-                    s_my += qm[3] * wp
-                    s_mz += qm[4] * wp
-                    sw += qm[5] * wp
-                    s_u += qm[6] * wp
-                    s_a += qm[7] * wp
-                    s_b += qm[8] * wp
-                    energy += qm[9] * wp * p
-                    if p > pmax:
-                        pmax = p
-                if sb >= j:
-                    break
-                sp, qp = sa, qa
-                sa, qa = sb, qb
-                sb, qb = sc, qc
-                continue
-            if s3 >= 0 and not (_similar(qa, q3) and _similar(qb, q3)):
-                s3 = -1
-            pa = pb = p3 = 0.0
-            ea = eb = e3 = 0.0
+            pa = pb = 0.0
+            ea = eb = 0.0
             for m in range(sa, end):
                 p = -gbuf[m]
                 w = _weight(m, i, j, e_lo, e_hi)
-                if sb == sa:
-                    la, lb, l3 = 1.0, 0.0, 0.0
-                elif s3 < 0:
-                    lb = (m - sa) / (sb - sa)
-                    la, l3 = 1.0 - lb, 0.0
-                else:
-                    la = (m - sb) * (m - s3) / ((sa - sb) * (sa - s3))
-                    lb = (m - sa) * (m - s3) / ((sb - sa) * (sb - s3))
-                    l3 = (m - sa) * (m - sb) / ((s3 - sa) * (s3 - sb))
+                lb = (m - sa) / (sb - sa) if sb > sa else 0.0
                 wp = w * p
-                pa += wp * la
+                pa += wp * (1.0 - lb)
                 pb += wp * lb
-                p3 += wp * l3
-                ea += wp * p * la
+                ea += wp * p * (1.0 - lb)
                 eb += wp * p * lb
-                e3 += wp * p * l3
                 if p > pmax:
                     pmax = p
-            s_fy += qa[0] * pa + qb[0] * pb + q3[0] * p3
-            s_fz += qa[1] * pa + qb[1] * pb + q3[1] * p3
-            s_mx += qa[2] * pa + qb[2] * pb + q3[2] * p3
-            s_my += qa[3] * pa + qb[3] * pb + q3[3] * p3
-            s_mz += qa[4] * pa + qb[4] * pb + q3[4] * p3
-            sw += qa[5] * pa + qb[5] * pb + q3[5] * p3
-            s_u += qa[6] * pa + qb[6] * pb + q3[6] * p3
-            s_a += qa[7] * pa + qb[7] * pb + q3[7] * p3
-            s_b += qa[8] * pa + qb[8] * pb + q3[8] * p3
-            energy += qa[9] * ea + qb[9] * eb + q3[9] * e3
+            s_fy += qa[0] * pa + qb[0] * pb
+            s_fz += qa[1] * pa + qb[1] * pb
+            s_mx += qa[2] * pa + qb[2] * pb
+            s_my += qa[3] * pa + qb[3] * pb
+            s_mz += qa[4] * pa + qb[4] * pb
+            sw += qa[5] * pa + qb[5] * pb
+            s_u += qa[6] * pa + qb[6] * pb
+            s_a += qa[7] * pa + qb[7] * pb
+            s_b += qa[8] * pa + qb[8] * pb
+            energy += qa[9] * ea + qb[9] * eb
             if sb >= j:
                 break
-            sp, qp = sa, qa
-            sa, qa = sb, qb
-            sb, qb = sc, qc
+            sa = sb
+            qa = qb
         # the edge's force: the elastic energy sum c p^2 du ends at the edge, which moves with
         # the wheel along u: -d/du_edge of it, c p_edge^2, along u (away from the rail's
         # material), at the edge's point
