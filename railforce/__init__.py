@@ -4,7 +4,7 @@
 and returns a :class:`railforce.results.Result`.
 """
 
-__version__ = "0.8.0"
+__version__ = "0.9.0"
 
 
 def simulate(case, **kwargs):
