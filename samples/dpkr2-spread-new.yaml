@@ -1,19 +1,19 @@
 # Wide-gauge case of dpkr2-spread-worn.yaml with every wheel new (contact.model: climb,
 # docs/climb.md 7.7): the DPKr-2 at 8 m/s in a 250 m curve with 40 mm cant, the inner (left)
-# rail spread by a raised cosine of 78 mm over 24 m (28-52 m).
-# Measured 2026-12-18 (railforce 0.8.0, 2-core machine): HOLDS; the leading inner wheel sinks
-# to -14.1 mm on the rail's gauge corner and is carried; verdict SATISFIED (Y/Q over 2 m
-# 0.485 at ws1 right against Nadal's 0.943). Doubtful: the wheel's edge on the gauge corner
-# takes its normal from the wheel's chamfer, not the rail's corner, so the model carries it
-# where a real wheel may already fall (docs/climb.md 7.5). About 25 minutes (1437 s, 124 690 steps: the
-# wheel on the gauge corner makes the error control reject many steps).
+# rail spread by a raised cosine of 70 mm over 24 m (28-52 m).
+# Measured 2026-12-18 (railforce 0.9.0, 2-core machine): HOLDS; the leading inner wheel sinks
+# to -8.6 mm toward the rail's gauge corner and stays on its rail; verdict SATISFIED (Y/Q over
+# 2 m 0.578 at ws1 left against Nadal's 0.943). The same wheelset at 73 mm still holds
+# (-10.8 mm) but fails the 1520 mm stability coefficient (0.96 < 1.2), and at 75 mm it drops
+# off at x = 41.89 m. About 7 minutes (405 s, 45 861 steps: the wheel near the gauge corner
+# makes the error control reject many steps).
 # Run it:   railforce simulate samples/dpkr2-spread-new.yaml --out out/spread-new
 #           railforce report out/spread-new --out out/spread-new.pdf
-title: "DPKr-2 in a 250 m curve at 8 m/s, the inner rail spread 78 mm, all wheels new"
+title: "DPKr-2 in a 250 m curve at 8 m/s, the inner rail spread 70 mm, all wheels new"
 investigator: "railforce sample"
 notes: >-
   Wide-gauge derailment: in a tight curve the leading wheelset runs on its outer flange; where
-  the inner rail has spread (a failed fastening: the rail moved 78 mm toward the curve's centre
+  the inner rail has spread (a failed fastening: the rail moved 70 mm toward the curve's centre
   over 24 m), its inner wheel rides toward the outer edge of its tread. All wheels new (compare dpkr2-spread-worn.yaml, whose leading wheelset has a
   synthetic worn profile (flange 6 mm thinner: Sd 27 mm), the other wheels new.
 vehicle:
@@ -33,7 +33,7 @@ track:
       shape: cosine                           # raised cosine: out and back
       plane: lateral                          # alignment (horizontal)
       rail: left                              # the inner rail only: the gauge widens by the amplitude
-      amplitude: "78 mm"                      # + moves the left rail left, toward the curve centre
+      amplitude: "70 mm"                      # + moves the left rail left, toward the curve centre
       length: "24 m"                          # the whole defect, 28-52 m
       position: "40 m"                        # its centre
 speed: "8 m/s"                                # 28.8 km/h

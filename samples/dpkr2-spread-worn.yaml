@@ -1,19 +1,20 @@
 # Wide-gauge derailment simulated (contact.model: climb, docs/climb.md 7.7): the DPKr-2 at
 # 8 m/s in a 250 m curve with 40 mm cant; the inner (left) rail has spread toward the curve's
-# centre by a raised cosine of 78 mm over 24 m (28-52 m). The leading wheelset is on the
+# centre by a raised cosine of 70 mm over 24 m (28-52 m). The leading wheelset is on the
 # SYNTHETIC worn profile profiles/GOST-10791-worn.csv (flange 6 mm thinner, Sd 27 mm), the
-# others on new GOST 10791 wheels. Compare dpkr2-spread-new.yaml (all wheels new).
-# Measured 2026-12-18 (railforce 0.8.0, 2-core machine): DERAILED by wheel drop, ws1 left
-# (inner) wheel at x = 38.24 m (t = 4.780 s), where the spread is 73.9 mm; verdict VIOLATED;
-# the outer flange in contact at 60.6 deg from 13.96 m, angle of attack 8.8 mrad on average.
-# About 6 minutes (343 s, 28 370 steps).
+# others on new GOST 10791 wheels. Compare dpkr2-spread-new.yaml (all wheels new), which
+# holds on the same spread.
+# Measured 2026-12-18 (railforce 0.9.0, 2-core machine): DERAILED by wheel drop, ws1 left
+# (inner) wheel at x = 39.86 m, where the spread is 70.0 mm (its peak); verdict VIOLATED; the
+# outer flange in contact at 60.5 deg from 13.96 m. About 2.5 minutes (19 835 steps).
+# (0.8.0 shipped this at 78 mm, where 0.9.0's new wheelset drops too: docs/climb.md 7.7.)
 # Run it:   railforce simulate samples/dpkr2-spread-worn.yaml --out out/spread-worn
 #           railforce report out/spread-worn --out out/spread-worn.pdf
-title: "DPKr-2 in a 250 m curve at 8 m/s, the inner rail spread 78 mm, leading wheelset worn"
+title: "DPKr-2 in a 250 m curve at 8 m/s, the inner rail spread 70 mm, leading wheelset worn"
 investigator: "railforce sample"
 notes: >-
   Wide-gauge derailment: in a tight curve the leading wheelset runs on its outer flange; where
-  the inner rail has spread (a failed fastening: the rail moved 78 mm toward the curve's centre
+  the inner rail has spread (a failed fastening: the rail moved 70 mm toward the curve's centre
   over 24 m), its inner wheel rides toward the outer edge of its tread. Leading wheelset on a
   synthetic worn profile (flange 6 mm thinner: Sd 27 mm), the other wheels new.
 vehicle:
@@ -33,7 +34,7 @@ track:
       shape: cosine                           # raised cosine: out and back
       plane: lateral                          # alignment (horizontal)
       rail: left                              # the inner rail only: the gauge widens by the amplitude
-      amplitude: "78 mm"                      # + moves the left rail left, toward the curve centre
+      amplitude: "70 mm"                      # + moves the left rail left, toward the curve centre
       length: "24 m"                          # the whole defect, 28-52 m
       position: "40 m"                        # its centre
 speed: "8 m/s"                                # 28.8 km/h
