@@ -431,16 +431,7 @@ def _silhouette_edge(Wk, Rk, w0, hw, nw, datum, sy, cph, sps, z, u0, hu, nu, ke,
     d = abs(u_e - (u0 + m * hu))
     if d > hu:
         d = hu
-    t = (u_e - u0) / hu
-    if t < 0.0:
-        t = 0.0
-    if t > nu - 1:
-        t = nu - 1.0
-    k = int(t)
-    if k > nu - 2:
-        k = nu - 2
-    f = t - k
-    zr = Rk[_R_Z, k] * (1.0 - f) + Rk[_R_Z, k + 1] * f
+    zr = _lin(Rk, _R_Z, u0, hu, nu, u_e)
     p_e = zr - ((datum + ye) * sps + b * cph + z)
     if p_e <= 0.0:
         return d / hu * p_m / (p_m - p_e), 0.0, d
