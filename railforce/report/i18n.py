@@ -2205,6 +2205,11 @@ _FIXED_TEXTS: dict[str, dict[str, str]] = {
     "cs_why_derailed": {"en": "derailed (its flange tip passed its rail's crown)",
                         "uk": "зійшло з рейки (вершина його гребеня перейшла верх головки "
                               "рейки)"},
+    "cs_why_derailed_wheel_drop": {
+        "en": "derailed (it fell off its rail into the track: its edge passed inside the "
+              "rail's gauge point)",
+        "uk": "зійшло з рейки (впало з рейки всередину колії: його край перейшов за робочу "
+              "грань рейки)"},
     "cs_why_lift": {"en": "climbed highest (the largest lift of any wheel, {lift})",
                     "uk": "піднялося найвище (найбільший підйом серед усіх коліс, {lift})"},
     "cs_shift": {"en": "the rail's irregularity and its rail head's lateral deflection",

@@ -1406,8 +1406,10 @@ def climb_section(case, summary: dict, result, lang: Lang,
     t, L = lang.t, lang
     events = summary.get("events") or []
     i, j = climbing_wheel(h["lift"], events, names)
-    derailed = any(e.get("kind") == "derailed" and e.get("wheelset") == names[i]
-                   and e.get("wheel") == SIDES[j] for e in events)
+    derailed_event = next((e for e in events if e.get("kind") == "derailed"
+                           and e.get("wheelset") == names[i] and e.get("wheel") == SIDES[j]),
+                          None)
+    derailed = derailed_event is not None
     states = run_states(case, result.coordinate_names, result.coordinates, h)
     ws, side_name = names[i], t(SIDES[j])
     x_ws = result.positions[:, i]
@@ -1452,7 +1454,9 @@ def climb_section(case, summary: dict, result, lang: Lang,
                                  what=L.join([t(f"cs_at_{w}") for w in what]),
                                  time=L.qty(float(result.t[k]), "s", 3),
                                  x=L.qty(float(x_ws[k]), "m", 2))})
-    why = t("cs_why_derailed") if derailed else t(
+    mode = (derailed_event or {}).get("mode")
+    why = (t("cs_why_derailed_wheel_drop") if mode == "wheel drop" else t("cs_why_derailed")) \
+        if derailed else t(
         "cs_why_lift", lift=L.qty(float(np.nanmax(h["lift"][:, i, j])) * 1e3, "mm", 2))
     text = t("cs_text", ws=ws, side=side_name, why=why,
              taken=t("cs_shift") if has_shift else t("cs_no_shift"))
