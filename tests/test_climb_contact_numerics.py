@@ -174,3 +174,21 @@ def test_wheel_edge_on_the_gauge_corner_is_pushed_off_it():
     assert np.max(np.abs(np.diff(fz, 2))) < 20.0
     de = -np.gradient(energy, ys)
     np.testing.assert_allclose(fy[2:-2], de[2:-2], rtol=0.03)
+
+
+def test_edge_on_the_gauge_corner_is_the_same_on_either_side():
+    """The same wheel on the same rail, mirrored (the right wheel, with friction): the edge's
+    force and the region's load centre (where its creep is taken) are the left wheel's
+    mirrored. The edge's lateral on the rail's grid once took the left side's sign on the
+    right wheel, which put the right wheel's load centre 0.7 m off and its creep forces there."""
+    p = _prepared(gauge=1.435 + 0.175)
+    gbuf = np.empty(int(p.nu.max()))
+    left, right = np.zeros((MAX_POINTS, N_REC)), np.zeros((MAX_POINTS, N_REC))
+    z = _rest_height(p, 0, 0.0, 0.0, 60e3, gbuf, left)
+    a = _call(p, 0, 0.0, z, 0.0, gbuf, left)
+    b = _call(p, 1, 0.0, z, 0.0, gbuf, right)
+    assert a[1] == pytest.approx(b[1], rel=1e-9)
+    assert a[0] == pytest.approx(-b[0], rel=1e-9)
+    assert a[2] == pytest.approx(-b[2], rel=1e-9)
+    np.testing.assert_allclose(right[:, :6], left[:, :6] * [1, 1, 1, -1, 1, 1], rtol=1e-9,
+                               atol=1e-9)

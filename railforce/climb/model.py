@@ -424,7 +424,8 @@ def _silhouette_edge(Wk, Rk, w0, hw, nw, datum, sy, cph, sps, z, u0, hu, nu, ke,
     field-side edge), its last grid point ``m`` inside it penetrating by ``p_m``: the share
     of a grid step (as :func:`_edge_share`'s) of the penetration's linear interpolant from
     ``m`` to the edge, the edge's own penetration (0 if it does not penetrate; then the
-    share ends where the interpolant reaches zero) and its distance from ``m`` [m]."""
+    share ends where the interpolant reaches zero), its distance from ``m`` [m] and its
+    lateral ``u`` on the rail's grid."""
     ye = w0 + ke * hw
     b = Wk[_W_BE, ke]
     u_e = (datum + ye) * cph - b * sps + sy
@@ -434,8 +435,8 @@ def _silhouette_edge(Wk, Rk, w0, hw, nw, datum, sy, cph, sps, z, u0, hu, nu, ke,
     zr = _lin(Rk, _R_Z, u0, hu, nu, u_e)
     p_e = zr - ((datum + ye) * sps + b * cph + z)
     if p_e <= 0.0:
-        return d / hu * p_m / (p_m - p_e), 0.0, d
-    return d / hu * (1.0 + p_e / p_m), p_e, d
+        return d / hu * _edge_share(p_m, -p_e), 0.0, d, u_e
+    return d / hu * (1.0 + p_e / p_m), p_e, d, u_e
 
 
 @jit
@@ -536,9 +537,9 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
     A region is a run of penetrating grid points; its line load is integrated over the linear
     interpolant of the penetration between the grid points, to where it reaches zero beyond
     the end points (:func:`_edge_share`), so that a grid point entering or leaving the region
-    changes the force continuously (docs/climb.md section 3). The gap is searched on every
+    changes the force continuously (docs/climb.md section 2). The gap is searched on every
     ``GAP_STRIDE``-th grid point first; a stretch between two of them is searched point by
-    point only where the gap could be below zero there (:func:`gap_bound`)."""
+    point only where the gap could be below zero there (:func:`gap_margins`)."""
     sgn = 1.0 if side == 0 else -1.0
     w0 = P_w0[side]
     nw = P_nw[side]
@@ -626,14 +627,13 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
         # (:func:`_silhouette_edge`)
         pe_lo = 0.0
         pe_hi = 0.0
-        d_lo = 0.0
-        d_hi = 0.0
+        d_lo = d_hi = u_lo = u_hi = 0.0
         if i > 0 and not gbuf[i - 1] < math.inf:
-            e_lo, pe_lo, d_lo = _silhouette_edge(Wk, Rk, w0, hw, nw, datum, sy, cph, sps, z, u0, hu,
-                                           nu, 0, i, -gbuf[i])
+            e_lo, pe_lo, d_lo, u_lo = _silhouette_edge(Wk, Rk, w0, hw, nw, datum, sy, cph, sps,
+                                                       z, u0, hu, nu, 0, i, -gbuf[i])
         if j + 1 < nu and not gbuf[j + 1] < math.inf:
-            e_hi, pe_hi, d_hi = _silhouette_edge(Wk, Rk, w0, hw, nw, datum, sy, cph, sps, z, u0, hu,
-                                           nu, nw - 1, j, -gbuf[j])
+            e_hi, pe_hi, d_hi, u_hi = _silhouette_edge(Wk, Rk, w0, hw, nw, datum, sy, cph, sps,
+                                                       z, u0, hu, nu, nw - 1, j, -gbuf[j])
         sw = 0.0
         s_fy = 0.0
         s_fz = 0.0
@@ -708,7 +708,7 @@ def wheel_forces(P_wheel, P_w0, hw, P_nw, P_rail, P_u0, hu, P_nu, P_datum, P_rad
                 s_mx += -pz * fe
                 s_mz += xc * fe
                 sw += abs(fe)
-                s_u += abs(fe) * (sy + py0 * cph - Wk[_W_BE, ke] * sps)
+                s_u += abs(fe) * (u_lo if end == 0 else u_hi)
         n_tot = sw
         Fy = s_fy
         Fz = s_fz
