@@ -105,13 +105,42 @@ Packed = namedtuple(
 
 def _csr(A, B):
     """Sparse rows of ``A`` and ``B`` (each ``(nveh, r, c)``) on one pattern, the union of
-    their non-zeros: ``ptr, cols, values (nveh, 2, nnz)``."""
+    their non-zeros: ``ptr, cols, values (nveh, 2, nnz)``.
+
+    The row pointers and columns are unsigned (:func:`_rows_times`)."""
     nz = np.any(A != 0.0, axis=0) | np.any(B != 0.0, axis=0)
-    ptr = np.zeros(A.shape[1] + 1, np.int64)
+    ptr = np.zeros(A.shape[1] + 1, np.uint64)
     ptr[1:] = np.cumsum(nz.sum(axis=1))
     rows, cols = np.nonzero(nz)
     vals = np.stack([A[:, rows, cols], B[:, rows, cols]], axis=1)
-    return ptr, cols.astype(np.int64), np.ascontiguousarray(vals)
+    return ptr, cols.astype(np.uint64), np.ascontiguousarray(vals)
+
+
+_ONE = np.uint64(1)
+
+
+@jit_leaf
+def _rows_times(ptr, col, val, iv, k, vec, out, mode, base):
+    """``a_r = sum(val[iv, k, m] vec[col[m]])`` over the sparse rows of :func:`_csr`, each
+    row summed in its stored order, into ``out``: ``mode`` 0 ``out[r] = -a_r``, 1
+    ``out[r] += base[r] - a_r``, 2 ``out[r] -= a_r``.
+
+    The indices are unsigned, so that numba does not test each of them for a negative
+    (Python's index from the end): with signed ones the products took 3.2x as long
+    (docs/performance.md, section 5.5)."""
+    for r in range(ptr.size - 1):
+        acc = 0.0
+        m = ptr[r]
+        end = ptr[r + 1]
+        while m < end:
+            acc += val[iv, k, m] * vec[col[m]]
+            m += _ONE
+        if mode == 0:
+            out[r] = -acc
+        elif mode == 1:
+            out[r] += base[r] - acc
+        else:
+            out[r] -= acc
 
 
 def pack(model, load_tolerance: float, load_passes: int) -> Packed:
@@ -478,27 +507,11 @@ def case_eval(c, t, x, P, sc, full):
         big[2 * nf + 2 * nws + 2 * i] = 0.5 * (vel[i, 2] + vel[i, 3])
         big[2 * nf + 2 * nws + 2 * i + 1] = (vel[i, 2] - vel[i, 3]) / (2.0 * l0)
     # suspension forces: f = -[K_ff C_ff K_fp C_fp] big, f_pres = -[K_pf C_pf K_pp C_pp] big
-    for r in range(nf):
-        acc_r = 0.0
-        for m in range(P.af_ptr[r], P.af_ptr[r + 1]):
-            acc_r += P.af_val[iv, 0, m] * big[P.af_col[m]]
-        qdd[r] = -acc_r
-    for r in range(npres):
-        acc_r = 0.0
-        for m in range(P.ap_ptr[r], P.ap_ptr[r + 1]):
-            acc_r += P.ap_val[iv, 0, m] * big[P.ap_col[m]]
-        fpres[r] = -acc_r
+    _rows_times(P.af_ptr, P.af_col, P.af_val, iv, 0, big, qdd, 0, qdd)
+    _rows_times(P.ap_ptr, P.ap_col, P.ap_val, iv, 0, big, fpres, 0, fpres)
     if curved:  # the frames' offsets through the elastic suspension, the curve's forces
-        for r in range(nf):
-            acc_r = 0.0
-            for m in range(P.af_ptr[r], P.af_ptr[r + 1]):
-                acc_r += P.af_val[iv, 1, m] * tbig[P.af_col[m]]
-            qdd[r] += fcurve[r] - acc_r
-        for r in range(npres):
-            acc_r = 0.0
-            for m in range(P.ap_ptr[r], P.ap_ptr[r + 1]):
-                acc_r += P.ap_val[iv, 1, m] * tbig[P.ap_col[m]]
-            fpres[r] -= acc_r
+        _rows_times(P.af_ptr, P.af_col, P.af_val, iv, 1, tbig, qdd, 1, fcurve)
+        _rows_times(P.ap_ptr, P.ap_col, P.ap_val, iv, 1, tbig, fpres, 2, fpres)
     cp = P.cp[c]
     for i in range(nws):
         wp = P.wsp[c, i]
