@@ -226,8 +226,12 @@ def test_a_file_of_exactly_the_size_limit_is_read(tmp_path):
 
 # -- the same through a real process -------------------------------------------------------
 
-@pytest.mark.parametrize("name", ["python_tag.yaml", "billion_laughs.yaml",
-                                  "preset_escape.yaml", "too_large.yaml"])
+#: one file through a real interpreter in the default run (the YAML tag that would run a
+#: command); the others, checked in-process by test_bad_file / test_generated_bad_file too,
+#: with -m slow (~1.3 s each: an interpreter start and railforce's imports)
+@pytest.mark.parametrize("name", ["python_tag.yaml", *(
+    pytest.param(n, marks=pytest.mark.slow)
+    for n in ("billion_laughs.yaml", "preset_escape.yaml", "too_large.yaml"))])
 def test_bad_file_in_a_subprocess(tmp_path, name):
     path = BAD / name
     if name == "too_large.yaml":

@@ -336,8 +336,11 @@ def combined_params(speed, amplitude, s0, n_samples, rng, **kw):
                                     for f in dataclasses.fields(sin) if f.name != "n_cases"})
     values = np.array([smooth_samples(rng, n_samples) for _ in range(n)])
     values[n - 2] = 0.0
-    smp = SampledExcitation.from_samples(np.broadcast_to(np.asarray(s0, float), (n,)), DS,
-                                         values)
+    # s0 writable, as the track code builds it (railforce.track.sampled): a read-only view
+    # (np.broadcast_to) made numba compile a second specialization of the right-hand side
+    # (~15 s on a cold cache) that no run of railforce uses
+    s0 = np.broadcast_to(np.asarray(s0, float), (n,)).copy()
+    smp = SampledExcitation.from_samples(s0, DS, values)
     return dataclasses.replace(params, excitation=CombinedExcitation(sin, smp))
 
 

@@ -70,19 +70,40 @@ def _html_text(html: str) -> str:
     return _flat(html_lib.unescape(re.sub(r"<[^>]+>", " ", html)))
 
 
-def _simulate_and_report(tmp, data, name="case.yaml"):
+def _report_uk(folder, uk):
+    """``railforce report FOLDER --out UK --lang uk``: the Ukrainian report of a folder."""
+    res = runner.invoke(app, ["report", str(folder), "--out", str(uk), "--lang", "uk"])
+    assert res.exit_code == 0, res.output
+    return uk
+
+
+def _simulate_and_report(tmp, data, name="case.yaml", uk=True):
     """Write ``data`` as the case ``tmp/name``, simulate it with an English report, then report
-    it in Ukrainian from the result folder: (case, folder, en, uk, summary)."""
+    it in Ukrainian from the result folder: (case, folder, en, uk, summary). With ``uk=False``
+    the Ukrainian report is left to the caller (:func:`_report_uk`, when a test reads it)."""
     case = tmp / name
     case.write_text(yaml.safe_dump(data, sort_keys=False))
-    folder, en, uk = tmp / "out", tmp / "report-en.pdf", tmp / "report-uk.pdf"
+    folder, en, uk_pdf = tmp / "out", tmp / "report-en.pdf", tmp / "report-uk.pdf"
     res = runner.invoke(app, ["simulate", str(case), "--out", str(folder), "--report", str(en),
                               "-q"])
     assert res.exit_code == 0, res.output
-    res = runner.invoke(app, ["report", str(folder), "--out", str(uk), "--lang", "uk"])
-    assert res.exit_code == 0, res.output
+    if uk:
+        _report_uk(folder, uk_pdf)
     summary = json.loads((folder / "summary.json").read_text())
-    return case, folder, en, uk, summary
+    return case, folder, en, uk_pdf, summary
+
+
+class LazyPages(dict):
+    """language -> what ``read(lang)`` returns, computed when a test first asks for it: the
+    Ukrainian PDF of a module whose Ukrainian tests are ``-m slow`` is rendered by those only."""
+
+    def __init__(self, read, **known):
+        super().__init__(**known)
+        self._read = read
+
+    def __missing__(self, lang):
+        self[lang] = value = self._read(lang)
+        return value
 
 
 @pytest.fixture(scope="module")
@@ -393,6 +414,7 @@ def test_the_report_recomputes_nothing(run, tmp_path, monkeypatch):
     assert 'id="fig-yq-formulas"' in html and "(19)" in text
 
 
+@pytest.mark.slow  # ~12 s (a third PDF); the default run keeps test_the_report_recomputes_nothing
 def test_a_report_shows_the_values_summary_json_holds(run, tmp_path):
     """A folder whose summary.json was changed (reported with --allow-modified) shows the
     changed numbers: the creep coefficient of (18) and the static load are read, not

@@ -3,13 +3,15 @@ shaded behind the force plots, and the "Curves" section with summary.json's ``cu
 in English and Ukrainian; a straight case's report has none of them (docs/report.md).
 
 samples/curves/dpkr2-600m-0.7.yaml over 150 m (30 m tangent, an 80 m clothoid, 40 m of the
-600 m curve) is simulated once; its English and Ukrainian PDFs are rendered with every
-function that would recompute the curve's numbers made to fail (two PDF renders).
+600 m curve) is simulated once; its English and Ukrainian reports are rendered with every
+function that would recompute the curve's numbers made to fail (two PDF renders; the
+Ukrainian report is rendered for the ``-m slow`` tests only).
 """
 
 from __future__ import annotations
 
 import base64
+import functools
 import html as html_lib
 import json
 import re
@@ -82,16 +84,43 @@ def curve(tmp_path_factory):
     data["distance"] = "150 m"
     folder, summary = _simulate(tmp, data, "curve")
     assert summary["curves"] and summary["curves"][0]["wheelsets"][-1]["samples"] > 0
-    out = {}
-    with pytest.MonkeyPatch.context() as mp:
-        _forbid_recomputation(mp)
-        for lang in ("en", "uk"):
-            html, kind, warnings = render_html(folder, lang=lang, report_date=date(2024, 1, 2))
-            assert kind == "simulate" and warnings == []
-            write_pdf(html, tmp / f"{lang}.pdf")
-            out[lang] = SimpleNamespace(html=html, text=_pdf_text(tmp / f"{lang}.pdf"),
-                                        svg=_svg_texts(html))
+    out = {lang: _Rendered(folder, lang, tmp / f"{lang}.pdf") for lang in ("en", "uk")}
+    out["en"].text  # noqa: B018 - the English report at once; the Ukrainian one when read
     return SimpleNamespace(folder=folder, summary=summary, **out)
+
+
+class _Rendered:
+    """One language's report, rendered with recomputation forbidden when a test first reads
+    it: its HTML and figures, then its PDF's text."""
+
+    def __init__(self, folder, lang, pdf):
+        self._folder, self._lang, self._pdf = folder, lang, pdf
+
+    @functools.cached_property
+    def html(self):
+        with pytest.MonkeyPatch.context() as mp:
+            _forbid_recomputation(mp)
+            html, kind, warnings = render_html(self._folder, lang=self._lang,
+                                               report_date=date(2024, 1, 2))
+        assert kind == "simulate" and warnings == []
+        return html
+
+    @functools.cached_property
+    def svg(self):
+        return _svg_texts(self.html)
+
+    @functools.cached_property
+    def text(self):
+        html = self.html
+        with pytest.MonkeyPatch.context() as mp:
+            _forbid_recomputation(mp)
+            write_pdf(html, self._pdf)
+        return _pdf_text(self._pdf)
+
+
+#: the tests of the Ukrainian report (~15 s more: its HTML, its PDF read back) run with
+#: -m slow; a Ukrainian PDF renders by default in test_report.py
+LANGS = ["en", pytest.param("uk", marks=pytest.mark.slow)]
 
 
 #: summary.json key of a wheelset's pair -> decimals the report shows (docs/report.md)
@@ -100,7 +129,7 @@ PAIRS = {"guiding_force_kN": 2, "outer_y_q": 3, "outer_wheel_load_kN": 2,
          "angle_of_attack_mrad": 2}
 
 
-@pytest.mark.parametrize("lang", ["en", "uk"])
+@pytest.mark.parametrize("lang", LANGS)
 def test_the_curve_table_shows_the_curves_block_as_summary_json_holds_it(curve, lang):
     L = Lang(lang)
     text = getattr(curve, lang).text
@@ -126,7 +155,7 @@ def test_the_curve_table_shows_the_curves_block_as_summary_json_holds_it(curve, 
             assert row in text, (key, row)
 
 
-@pytest.mark.parametrize("lang", ["en", "uk"])
+@pytest.mark.parametrize("lang", LANGS)
 def test_the_track_plan_and_the_shading_of_every_force_plot(curve, lang):
     L = Lang(lang)
     report = getattr(curve, lang)
@@ -191,7 +220,7 @@ def test_a_curves_block_without_what_the_report_reads_is_named(curve):
     assert check_summary(curve.summary, "summary.json") == []
 
 
-@pytest.mark.parametrize("lang", ["en", "uk"])
+@pytest.mark.parametrize("lang", LANGS)
 def test_the_model_section_describes_curved_track(curve, lang):
     # on 1ce1c6b the model section of a curve case said "running at constant speed on
     # straight track" and listed "Curves and cant" first among what the model does not cover

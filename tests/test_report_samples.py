@@ -8,10 +8,11 @@ described by type with what defines them (a defect's shape, signed amplitude, le
 position; a random track's spectrum, grade and seed; a measured file's name, sha256 and rows),
 and page 1 states the run verdict with what it rests on.
 
-In the default run the random track renders here, and measured geometry with defects renders
-in both languages in test_sample_matrix.py (the investigation sample); every sample is a
-``slow`` test here. On 4a6a0fe every report here but a plain sinusoid's
-crashed with ``KeyError: 'type_defect'`` (``'type_psd'``, ``'type_measured'``).
+In the default run the random track renders here in English (in Ukrainian with -m slow), and
+measured geometry with defects renders in both languages in test_sample_matrix.py (the
+investigation sample); every sample is a ``slow`` test here. On 4a6a0fe every report here
+but a plain sinusoid's crashed with ``KeyError: 'type_defect'`` (``'type_psd'``,
+``'type_measured'``).
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ import pytest
 import yaml
 from conftest import SAMPLES
 from pypdf import PdfReader
-from test_report import _simulate_and_report
+from test_report import LazyPages, _report_uk, _simulate_and_report
 from typer.testing import CliRunner
 
 from railforce.report.i18n import Lang
@@ -61,7 +62,9 @@ def _pages(pdf: Path) -> list[str]:
     return [_flat(p.extract_text()) for p in PdfReader(pdf).pages]
 
 
-def _report(tmp: Path, name: str) -> SimpleNamespace:
+def _report(tmp: Path, name: str, uk: bool = True) -> SimpleNamespace:
+    """The sample's run and its PDFs' pages; with ``uk=False`` the Ukrainian PDF is rendered
+    when a test first reads its pages."""
     data = yaml.safe_load((SAMPLES / name).read_text())
     data["distance"] = DISTANCE[name]
     data.setdefault("solver", {})["output_step"] = "5 ms"
@@ -71,9 +74,16 @@ def _report(tmp: Path, name: str) -> SimpleNamespace:
             shutil.copy(SAMPLES / irr["file"], tmp / irr["file"])
     if (data.get("contact") or {}).get("profiles"):  # profile files named from the case
         shutil.copytree(SAMPLES / "profiles", tmp / "profiles")
-    _, folder, en, uk, summary = _simulate_and_report(tmp, data, name)
+    _, folder, en, uk_pdf, summary = _simulate_and_report(tmp, data, name, uk=uk)
+    def read(lang):
+        assert lang == "uk", lang
+        return _pages(_report_uk(folder, uk_pdf))
+
+    pages = LazyPages(read, en=_pages(en))
+    if uk:
+        pages["uk"] = _pages(uk_pdf)
     return SimpleNamespace(name=name, data=data, tmp=tmp, folder=folder, summary=summary,
-                           pages={"en": _pages(en), "uk": _pages(uk)})
+                           pages=pages)
 
 
 def _mm(lang: Lang, value: str) -> str:
@@ -166,19 +176,26 @@ def _check_first_page(r: SimpleNamespace, lang: Lang) -> None:
 
 @pytest.fixture(scope="module", params=DEFAULT)
 def default_run(request, tmp_path_factory):
-    return _report(tmp_path_factory.mktemp(request.param.split(".")[0]), request.param)
+    return _report(tmp_path_factory.mktemp(request.param.split(".")[0]), request.param,
+                   uk=False)
 
 
-@pytest.mark.parametrize("lang", ["en", "uk"])
+#: the Ukrainian report of the random track (~17 s more: its PDF, read back) with -m slow; a
+#: Ukrainian report renders by default in test_report.py and test_sample_matrix.py
+LANGS = ["en", pytest.param("uk", marks=pytest.mark.slow)]
+
+
+@pytest.mark.parametrize("lang", LANGS)
 def test_every_track_type_renders_with_its_description(default_run, lang):
     _check_irregularities(default_run, Lang(lang))
 
 
-@pytest.mark.parametrize("lang", ["en", "uk"])
+@pytest.mark.parametrize("lang", LANGS)
 def test_page_one_states_the_run_verdict_and_what_it_rests_on(default_run, lang):
     _check_first_page(default_run, Lang(lang))
 
 
+@pytest.mark.slow  # reads the Ukrainian PDF (see LANGS)
 def test_ukrainian_report_is_ukrainian(default_run):
     uk = " ".join(default_run.pages["uk"])
     en = " ".join(default_run.pages["en"])

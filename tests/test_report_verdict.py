@@ -2,10 +2,10 @@
 the first validity event, the evaluated stretch, creep above mu Q and the assumptions.
 
 One run makes a wheel lift: the paper's case at 40 m/s over a -20 mm, 1.5 m raised-cosine dip
-of the left rail (docs/track.md), 60 m. Its PDFs in both languages must name the lift with its
-position, the evaluated stretch that ends before it, and count the criteria left undetermined
-by it; the pure functions are tested on summaries written by hand, including one of an older
-railforce without the verdict block (the fallback).
+of the left rail (docs/track.md), 60 m. Its PDFs in both languages (the Ukrainian one with
+-m slow) must name the lift with its position, the evaluated stretch that ends before it, and
+count the criteria left undetermined by it; the pure functions are tested on summaries
+written by hand, including one of an older railforce without the verdict block (the fallback).
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from types import SimpleNamespace
 import pytest
 from conftest import paper_case
 from pypdf import PdfReader
-from test_report import _simulate_and_report
+from test_report import LazyPages, _report_uk, _simulate_and_report
 from typer.testing import CliRunner
 
 from railforce.report.i18n import Lang
@@ -42,13 +42,17 @@ def lift(tmp_path_factory):
         {"type": "defect", "shape": "cosine", "plane": "vertical", "rail": "left",
          "amplitude": "-20 mm", "length": "1.5 m", "position": "30 m"}])
     data["solver"]["output_step"] = "5 ms"
-    _, _, en, uk, summary = _simulate_and_report(tmp, data, "lift.yaml")
-    pages = {k: [_flat(p.extract_text()) for p in PdfReader(f).pages]
-             for k, f in (("en", en), ("uk", uk))}
-    return SimpleNamespace(summary=summary, pages=pages)
+    _, folder, en, uk, summary = _simulate_and_report(tmp, data, "lift.yaml", uk=False)
+
+    def pages(lang):  # the Ukrainian PDF rendered when a test reads it (-m slow)
+        pdf = en if lang == "en" else _report_uk(folder, uk)
+        return [_flat(p.extract_text()) for p in PdfReader(pdf).pages]
+
+    return SimpleNamespace(summary=summary, pages=LazyPages(pages, en=pages("en")))
 
 
-@pytest.mark.parametrize("lang", ["en", "uk"])
+# the Ukrainian report (~11 s more): -m slow; test_report.py renders a Ukrainian PDF by default
+@pytest.mark.parametrize("lang", ["en", pytest.param("uk", marks=pytest.mark.slow)])
 def test_a_lifted_wheel_is_named_on_page_one_with_its_position(lift, lang):
     L = Lang(lang)
     verdict = lift.summary["verdict"]
