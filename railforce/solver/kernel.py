@@ -129,7 +129,9 @@ def group_by_speed(speed, ratio=1.5, max_size=None) -> list[np.ndarray]:
 # Each calls the kernel from one place only (stages in a loop): every call site would be
 # another inlined copy of the kernel for LLVM to optimise, and compile time grows with them.
 # The functions called per evaluation that take arrays and make none are compiled without
-# reference counting (railforce._jit.jit_leaf).
+# reference counting (railforce._jit.jit_leaf). The dopri5 loop calls case_eval itself, not
+# through _group_rhs: numba passes the Packed arrays and the scratch member by member, some
+# 400 words on the stack per call, and each level of calls costs that again.
 # ----------------------------------------------------------------------------------------
 @jit_leaf
 def _group_rhs(cases, t, Xg, P, out, sc):
@@ -242,6 +244,8 @@ def _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit
     1 diverged, 2 step underflow), failing case (in the group), time]. Returns the status.
     """
     ng, ns = X.shape
+    nf = P.nf
+    qdd = sc[5]
     Xi = np.empty((ng, ns))
     t = state[0]
     h = state[1]
@@ -263,7 +267,14 @@ def _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit
                         for m in range(i):
                             a += _A_MAT[i, m] * K[m, g, j]
                         Xi[g, j] = X[g, j] + h_try * a
-                _group_rhs(cases, t + _C_VEC[i] * h_try, Xi, P, K[i], sc)
+                # (_group_rhs written out: each call passes P and the scratch, some 400
+                # words on the stack, and one level of it was 5 % of the time)
+                ti = t + _C_VEC[i] * h_try
+                for g in range(ng):
+                    case_eval(cases[g], ti, Xi[g], P, sc, False)
+                    for j in range(nf):
+                        K[i, g, j] = Xi[g, nf + j]
+                        K[i, g, nf + j] = qdd[j]
             stats[2] += 6
             # X_new = Xi (FSAL); error norm: RMS per case, the worst case governs
             err = 0.0
