@@ -95,11 +95,12 @@ def random_states(model, rng, flange_cases):
     return X
 
 
-def assert_close(actual, desired, rtol):
-    """Elementwise to ``rtol``, with an absolute floor of ``rtol`` times the case's scale."""
+def assert_close(actual, desired, rtol, atol=0.0):
+    """Elementwise to ``rtol``, with an absolute floor of ``rtol`` times the case's scale (and
+    ``atol``)."""
     scale = np.abs(desired).max(axis=tuple(range(1, desired.ndim)), keepdims=True)
     dev = np.abs(actual - desired)
-    bad = dev > rtol * (np.abs(desired) + scale)
+    bad = dev > rtol * (np.abs(desired) + scale) + atol
     assert not bad.any(), (f"{bad.sum()} of {bad.size} differ; worst relative deviation "
                            f"{(dev / (np.abs(desired) + scale)).max():.3g}")
 
@@ -390,10 +391,20 @@ def test_sampled_spline_edges_and_nodes(dpkr2):
     smp = params.excitation.sampled
     X = np.zeros((2, 2 * fast.nf))
     last = smp.s0[1] + (smp.n_samples - 1) * DS
+    # at rest the accelerations are small (down to 1e-7 m/s^2), and the two solve the wheel
+    # loads' fixed point to LOAD_TOLERANCE of the axle load by different iterations (the
+    # compiled one may accept a Newton step whose residual it bounds, railforce.contact.wheel.
+    # ACCEPT_SHARE): they agree to that force (on y, and on the yaw through l0), not to
+    # round-off
+    from railforce.solver.model import LOAD_TOLERANCE
+
+    model = BatchedModel(dpkr2, params)
+    f_tol = 2.0 * LOAD_TOLERANCE * model.q0.sum(axis=-1).max()  # [N]
+    a_tol = f_tol * np.max(model.minv) * (1.0 + 2.0 * np.max(model.l0))
     for s_lead in (smp.s0[1], smp.s0[1] + 37 * DS, last - 1e-12, last, last + 1e-9,
                    smp.s0[1] - 1e-9):
         t = s_lead / 10.0
-        assert_close(fast.rhs(t, X), ref.rhs(t, X), 1e-12)
+        assert_close(fast.rhs(t, X), ref.rhs(t, X), 1e-12, a_tol)
 
 
 def test_compiled_integration_on_sampled_track_matches_numpy_backend(dpkr2):

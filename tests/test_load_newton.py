@@ -24,11 +24,11 @@ from railforce.contact.creep import (
     SAT_SHEN_HEDRICK_ELKINS,
     CreepParameters,
 )
-from railforce.contact.wheel import creep_forces, creep_forces_slope
+from railforce.contact.wheel import creep_forces, creep_forces_slope, curvature_bound
 from railforce.solver import BatchedModel, BatchParameters
 from railforce.solver.kernel import FastBatchedModel
 from railforce.solver.model import LOAD_TOLERANCE
-from railforce.solver.rhs import pack
+from railforce.solver.rhs import _SUMY, case_eval, pack, scratch
 from railforce.track import SinusoidSet
 from railforce.vehicle import assemble
 
@@ -118,3 +118,82 @@ def test_three_evaluations_converge_most_wheelsets(law, saturation):
     45-55 % in three and needed a fourth or fifth evaluation for the rest."""
     converged = float((_residuals(law, saturation, 3) <= 1.0 + 1e-3).mean())
     assert converged >= 0.7, f"{converged:.0%} of the wheelsets converged in three passes"
+
+
+@pytest.mark.parametrize("sat", [SAT_NONE, SAT_SHEN_HEDRICK_ELKINS, SAT_POLACH])
+@pytest.mark.parametrize("exponent", [0.5, 2.0 / 3.0])
+def test_curvature_bound_of_the_creep_forces(sat, exponent):
+    """|d2F/dQ2| <= K |F_lin| / Q^2 (curvature_bound) against central second differences of
+    creep_forces, from linear creep through the saturation (u from 1e-4 to about 40); and K
+    is not loose by more than 2.5x (it adds the sups of three terms, which no single u
+    reaches: 0.49 against 0.29 under Polach at p = 1/2)."""
+    c_x, c_y, mu = 9.0e4, 8.0e4, 0.25
+    k = curvature_bound(exponent, sat)
+    worst = 0.0
+    for creepage in np.geomspace(1e-7, 5e-2, 60):
+        for q in (2e4, 7e4):
+            args = (creepage, -0.7 * creepage, c_x, c_y, exponent, sat, mu)
+            # each component's own linear force (F = c xi f(Q): the bound holds for each,
+            # and wheelset_contact uses the larger |F_lin| of both)
+            lin = q**exponent * np.array([c_y * creepage, c_x * 0.7 * creepage])
+            h = 2e-3 * q
+            f = [np.array(creep_forces(q + j * h, *args)[:2]) for j in (-2, -1, 0, 1, 2)]
+            # fourth-order central second difference (its own error ~ h^4 F'''''/90)
+            d2 = (-f[0] + 16 * f[1] - 30 * f[2] + 16 * f[3] - f[4]) / (12 * h * h)
+            ratio = (np.abs(d2) / (lin / q**2)).max()
+            assert ratio <= k * (1 + 1e-4) + 1e-9, (creepage, q, ratio, k)
+            worst = max(worst, ratio)
+    assert worst >= 0.4 * k
+
+
+def _at_rest_guess(model, t, x, guess):
+    """case_eval of case 0 at (t, x) without its outputs, one evaluation of the creep forces
+    per wheelset at most, each wheelset's first guess ``guess`` (nws,): the sum(Y) returned."""
+    P = pack(model, LOAD_TOLERANCE, 1)
+    sc = scratch(P)
+    for i, g in enumerate(guess):
+        sc[13][0, i] = [t - 1e-3, g, t - 5e-4, g]
+    case_eval(0, t, x, P, sc, False)
+    return sc[13][0, :, 3].copy()  # (rhs._remember keeps what wheelset_contact returned)
+
+
+@pytest.mark.parametrize("law,saturation", [(0, SAT_NONE), (1, SAT_POLACH)])
+def test_an_unevaluated_newton_step_is_accepted_only_within_the_tolerance(law, saturation):
+    """From a guess 0.05 N off the root, one evaluation and the Newton step accepted on its
+    bound give sum(Y) within the tolerance (a single evaluation alone is off by about the
+    guess's error); from a guess 1 kN off the bound refuses the step, and the one evaluation
+    is what comes back (off by far more than the tolerance)."""
+    model = _model(law, saturation)
+    t_out = np.linspace(0.0, 1.0, 201)
+    X = FastBatchedModel(model.vehicle, model.params).integrate(
+        np.zeros((model.n, 2 * model.nf)), t_out, rtol=1e-6, atol=1e-9, max_step=1e-3).X
+    one = dataclasses.replace(model.params, speed=model.params.speed[:1])
+    one = BatchedModel(model.vehicle, dataclasses.replace(
+        one, creep=_first(one.creep), clearance=one.clearance[:1],
+        rail_stiffness=one.rail_stiffness[:1], rail_damping=one.rail_damping[:1],
+        excitation=_first_case(model.params.excitation)))
+    full = pack(one, LOAD_TOLERANCE, 40)
+    tol = LOAD_TOLERANCE * one.q0.sum(axis=-1).ravel()
+    for k in (60, 120, 200):  # after the run-in, in and out of flange contact
+        t, x = t_out[k], X[k, 0]
+        sc = scratch(full)
+        case_eval(0, t, x, full, sc, True)  # the converged answer (outputs: no shortcut)
+        root = sc[7][:, _SUMY].copy()
+        near = _at_rest_guess(one, t, x, root + 0.05)
+        assert np.all(np.abs(near - root) <= 2 * tol), (t, (near - root) / tol)
+        far = _at_rest_guess(one, t, x, root + 1e3)
+        assert np.all(np.abs(far - root) > 1e3 * tol), (t, (far - root) / tol)
+
+
+def _first(creep):
+    """The first case's creep parameters."""
+    return dataclasses.replace(creep, **{f.name: np.asarray(getattr(creep, f.name))[:1]
+                                         for f in dataclasses.fields(creep)
+                                         if np.ndim(getattr(creep, f.name)) > 0})
+
+
+def _first_case(ex):
+    """The first case's sinusoids."""
+    keep = ex.case == 0
+    return SinusoidSet(n_cases=1, **{f.name: getattr(ex, f.name)[keep]
+                                     for f in dataclasses.fields(ex) if f.name != "n_cases"})

@@ -40,6 +40,12 @@ ROOT_WIDTH = 2e-3
 DAMPING_RAMP = 1e-4
 
 
+#: Share of the wheel loads' tolerance within which the bound of an unevaluated Newton step's
+#: residual must lie for :func:`wheelset_contact` to accept it (1/16: an accepted step leaves
+#: the loads well inside the tolerance, as an evaluated, quadratically converged one does).
+ACCEPT_SHARE = 1.0 / 16.0
+
+
 #: Per-wheel outputs of :func:`wheelset_contact` (first axis of its ``out``), both wheels
 #: (second axis: 0 left, 1 right).
 #: The last three, the wheel's lift above its static position [m], its largest loaded
@@ -152,6 +158,31 @@ def saturation_slope(force, normal, friction, mode):
     return s, inv_d * inv_d - s
 
 
+#: ``sup |u s'(u)|`` and ``sup |u^2 s''(u)|`` of each saturation ``s`` over ``u >= 0``, rounded
+#: up (:func:`curvature_bound`). Shen-Hedrick-Elkins: ``u s' = -u/3 + 2 u^2/27`` is largest in
+#: size at ``u = 9/4`` (3/8) and ``-1/u`` beyond 3, ``u^2 s'' = 2 u^2 / 27`` and ``2 / u`` beyond 3
+#: (2/3 at u = 3). Polach: 0.40200 at u = 1.514 and 0.54717 at u = 2.415, from a grid of 2.2
+#: million points over 0.01-1e7 (both vanish at either end; tests/test_load_newton.py checks the
+#: bound against finite differences of the forces).
+SAT_SLOPE_SUP = ((0.0, 0.0), (0.375, 2.0 / 3.0), (0.403, 0.548))
+
+
+@jit
+def curvature_bound(exponent, mode):
+    """``K`` with ``|d^2 F / dQ^2| <= K |F_lin(Q)| / Q^2`` for the creep forces of
+    :func:`creep_forces` at every load ``Q > 0`` and every creepage (``F_lin = c xi Q^p``).
+
+    With ``f(Q) = Q^p s(u)``, ``u = k Q^q``, ``q = p - 1``: ``f' = Q^(p-1) (p s + q u s')`` and
+    ``f'' = q Q^(p-2) (p s + (p + 2 q) u s' + q u^2 s'')``, so ``K = |q| (p sup s + |p + 2q|
+    sup |u s'| + |q| sup |u^2 s''|)`` with ``0 < s <= 1`` and the sups of
+    :data:`SAT_SLOPE_SUP` (2/9 for Kalker's p = 2/3 unsaturated, 0.283 under Polach). It
+    bounds the remainder of the forces' linear extrapolation in the load, by which
+    :func:`wheelset_contact` accepts a Newton step without evaluating the forces again."""
+    q = exponent - 1.0
+    a1, a2 = SAT_SLOPE_SUP[mode] if 0 <= mode < 3 else (1.0, 1.0)
+    return abs(q) * (exponent + abs(exponent + 2.0 * q) * a1 + abs(q) * a2)
+
+
 @jit
 def creep_forces_slope(tread_load, lateral_creepage, longitudinal_creepage, c_x, c_y,
                        exponent, sat_mode, friction):
@@ -160,9 +191,11 @@ def creep_forces_slope(tread_load, lateral_creepage, longitudinal_creepage, c_x,
 
     ``F = F_lin s(u)`` with ``F_lin ~ Q^p`` and ``u = |F_lin| / (mu Q) ~ Q^(p-1)``, so
     ``dF/dQ = (F_lin / Q) (p s + (p - 1) u s'(u))``; 0 for a wheel without load."""
-    return creep_forces_unit(tread_load, lateral_creepage, longitudinal_creepage, c_x, c_y,
-                             creep_unit(lateral_creepage, longitudinal_creepage, c_x, c_y),
-                             exponent, sat_mode, friction)
+    fy, fx, k_y, dfy, dfx, _ = creep_forces_unit(
+        tread_load, lateral_creepage, longitudinal_creepage, c_x, c_y,
+        creep_unit(lateral_creepage, longitudinal_creepage, c_x, c_y), exponent, sat_mode,
+        friction)
+    return fy, fx, k_y, dfy, dfx
 
 
 @jit
@@ -179,7 +212,8 @@ def creep_unit(lateral_creepage, longitudinal_creepage, c_x, c_y):
 def creep_forces_unit(tread_load, lateral_creepage, longitudinal_creepage, c_x, c_y, unit,
                       exponent, sat_mode, friction):
     """:func:`creep_forces_slope` with the load-independent ``unit`` of :func:`creep_unit`
-    given: ``|F_lin| = Q^p unit``."""
+    given: ``|F_lin| = Q^p unit``, which is returned too, for :func:`curvature_bound`:
+    ``(F_y, F_x, K_y, dF_y/dQ, dF_x/dQ, |F_lin|)``."""
     load = load_power(tread_load, exponent)
     k_y = c_y * load
     fy = -k_y * lateral_creepage
@@ -189,7 +223,7 @@ def creep_forces_unit(tread_load, lateral_creepage, longitudinal_creepage, c_x, 
         gain = (exponent * sat + (exponent - 1.0) * usat) / tread_load
     else:
         gain = 0.0
-    return fy * sat, fx * sat, k_y, fy * gain, fx * gain
+    return fy * sat, fx * sat, k_y, fy * gain, fx * gain, load * unit
 
 
 @jit
@@ -269,8 +303,11 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
     replaced by bisection [4]. It stops when the residual is at most ``load_tol`` times the
     static axle load, after at most ``load_passes`` evaluations: 3.16 on the benchmark's case
     on average from 0, where the secant method took four, 2.12 from the extrapolated guess
-    (docs/performance.md, sections 5.2, 5.3). The answer depends on the guess by at most the
-    tolerance.
+    (docs/performance.md, sections 5.2, 5.3). Without ``full`` it also stops at a Newton step
+    whose residual it can bound within :data:`ACCEPT_SHARE` of that tolerance without
+    evaluating the forces there (by :func:`curvature_bound`): sum(Y) is then the step, and the
+    longitudinal forces their linear extrapolation to its loads; 1.35 evaluations on average
+    (section 5.5). The answer depends on the guess by at most the tolerance.
 
     With ``full`` the per-wheel quantities are written into ``out[row]`` (``out`` of shape
     ``(rows, len(WHEEL_FIELDS), 2)``): the wheel loads are those in equilibrium with the
@@ -339,13 +376,20 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
     creepage = slip_y / speed
     unit_l = creep_unit(creepage, xi_l, cx_l, cy_l)  # |F_lin| / Q^p, fixed in the loop
     unit_r = creep_unit(creepage, xi_r, cx_r, cy_r)
+    # a Newton step is accepted unevaluated when its residual is bounded within the tolerance
+    # (not for the outputs, ``full``, whose loads are evaluated at the answer): the forces'
+    # linear extrapolation to the step's loads leaves a residual of at most
+    # 1/2 K b^2 d^2 sum(|F_lin| / Q_min^2), K of curvature_bound, b = r0 / (2 arm) the loads'
+    # change per unit of sum(Y), d the step
+    half_kb2 = 0.0 if full else 0.5 * curvature_bound(exponent, sat_mode) * (0.5 * lever) ** 2
+    sum_y = math.nan
     for _ in range(load_passes):
         q_diff = (roll_load - r0 * s_y + shift) * inv_arm
         qt_l = q0_l + 0.5 * (q_sum + q_diff) - vfl_l  # tread loads (the flange carries its
         qt_r = q0_r + 0.5 * (q_sum - q_diff) - vfl_r  # share)
-        fy_l, fx_l, k_l, dfy_l, _ = creep_forces_unit(
+        fy_l, fx_l, k_l, dfy_l, dfx_l, lin_l = creep_forces_unit(
             qt_l, creepage, xi_l, cx_l, cy_l, unit_l, exponent, sat_mode, friction)  # (6), (7)
-        fy_r, fx_r, k_r, dfy_r, _ = creep_forces_unit(
+        fy_r, fx_r, k_r, dfy_r, dfx_r, lin_r = creep_forces_unit(
             qt_r, creepage, xi_r, cx_r, cy_r, unit_r, exponent, sat_mode, friction)
         # lateral force of the rail on the wheel (the flange's friction: 0 in the conicity
         # model)
@@ -365,9 +409,22 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
         if pos == pos and neg == neg and (not (step - pos) * (step - neg) < 0.0
                                           or abs(res) > 0.5 * abs(r_old)):
             step = 0.5 * (pos + neg)  # bisection of the bracket
+        elif not full:
+            d = step - s_y
+            dq = 0.5 * lever * d  # the loads' change: Q_L - dq, Q_R + dq
+            ql = qt_l - abs(dq)  # the least loads on the way
+            qr = qt_r - abs(dq)
+            if ql > 0.0 and qr > 0.0 and (half_kb2 * d * d * (lin_l * qr * qr + lin_r * ql * ql)
+                                          <= ACCEPT_SHARE * tol * (ql * ql) * (qr * qr)):
+                # G's linear extrapolation to the step is the step itself (Newton)
+                sum_y = step
+                fx_l -= dfx_l * dq
+                fx_r += dfx_r * dq
+                break
         r_old = res
         s_y = step
-    sum_y = y_l + y_r
+    if sum_y != sum_y:
+        sum_y = y_l + y_r
     m_z = -l0 * (fx_l + fxf_l) + l0 * (fx_r + fxf_r)  # yaw moment of the longitudinal creep
     if full:
         q_diff = (roll_load - r0 * sum_y + shift) / arm  # the loads in equilibrium
