@@ -49,7 +49,7 @@ from railforce.track.compiled import (
     SIN_START,
     SIN_WAVELENGTH,
     add_spline,
-    sinusoid,
+    sinusoid_of,
     track_arrays,
 )
 
@@ -88,6 +88,9 @@ GRAVITY = 9.80665  # [m/s^2], railforce.vehicle.assembly.GRAVITY (standard gravi
 PEAK_FIELDS = ("frame_force", "frame_force_total", "directing_force", "lateral_force",
                "wheel_load_max", "wheel_load_min")
 _NWF = len(WHEEL_FIELDS)
+#: Packed.sin's columns after railforce.track.compiled's: cos and sin of k lag_i for each
+#: wheelset i (k = 2 pi / wavelength of the component; lag_i of its case)
+_SIN_TURN = SIN_END + 1
 
 Packed = namedtuple(
     "Packed",
@@ -260,6 +263,12 @@ def pack(model, load_tolerance: float, load_passes: int) -> Packed:
         dsg_s0, dsg_ds = np.ascontiguousarray(design.s0, float), float(design.ds)
         dsg_val = np.ascontiguousarray(design.values, float)
         dsg_curv = np.ascontiguousarray(design.curvature, float)
+    sin_ptr, sin_ch, sin, *smp = track_arrays(p.excitation)
+    case_of = np.repeat(np.arange(n), np.diff(sin_ptr))  # each component's case
+    turn = (2.0 * np.pi / sin[:, SIN_WAVELENGTH])[:, None] * wsp[case_of, :, _LAG]
+    sin = np.ascontiguousarray(np.concatenate(
+        [sin, np.stack([np.cos(turn), np.sin(turn)], axis=-1).reshape(len(sin), 2 * nws)],
+        axis=1))
     lag = np.asarray(model.body_lag, float)
     bodies = np.ascontiguousarray(np.stack([lag, np.asarray(model.body_h, float), body_m,
                                             body_jx, body_jz], axis=-1))
@@ -270,7 +279,7 @@ def pack(model, load_tolerance: float, load_passes: int) -> Packed:
         model.nf, nws, af_ptr, af_col, af_val, ap_ptr, ap_col, ap_val,
         per_vehicle(model.minv, 1), wsp, cp,
         np.asarray(model.ws_y, np.int64), np.asarray(model.ws_psi, np.int64),
-        *track_arrays(p.excitation),
+        sin_ptr, sin_ch, sin, *smp,
         per_vehicle(model.ff_k, 2), per_vehicle(model.ff_c, 2), ROOT_WIDTH, DAMPING_RAMP,
         float(load_tolerance), int(load_passes), nb, bodies, np.ascontiguousarray(idx),
         dsg_ds, dsg_val, dsg_curv, tab, ftab,
@@ -468,9 +477,17 @@ def case_eval(c, t, x, P, sc, full):
     for m in range(P.sin_ptr[c], P.sin_ptr[c + 1]):
         ch = P.sin_ch[m]
         k = 2.0 * math.pi / P.sin[m, SIN_WAVELENGTH]
+        # the argument at wheelset i, k (v t - lag_i - start) + phase, is theta - k lag_i: one
+        # sine and cosine for all wheelsets, turned by cos and sin of k lag_i (pack's columns)
+        theta = k * (v * t - P.sin[m, SIN_START]) + P.sin[m, SIN_PHASE]
+        st = math.sin(theta)
+        ct = math.cos(theta)
         for i in range(nws):
-            e, g1, g2 = sinusoid(pos[i], P.sin[m, SIN_AMPLITUDE], k, P.sin[m, SIN_PHASE],
-                                 P.sin[m, SIN_START], P.sin[m, SIN_FADE], P.sin[m, SIN_END])
+            ca = P.sin[m, _SIN_TURN + 2 * i]
+            sa = P.sin[m, _SIN_TURN + 2 * i + 1]
+            e, g1, g2 = sinusoid_of(st * ca - ct * sa, ct * ca + st * sa, pos[i],
+                                    P.sin[m, SIN_AMPLITUDE], k, P.sin[m, SIN_START],
+                                    P.sin[m, SIN_FADE], P.sin[m, SIN_END])
             eta[i, ch] += e
             vel[i, ch] += g1
             acc[i, ch] += g2

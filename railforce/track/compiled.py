@@ -65,9 +65,16 @@ def sinusoid(s, amplitude, wavenumber, phase, start, fade, end):
     its first two derivatives d/ds. Scalars in and out, so that the solver's loop calls it at
     no cost."""
     arg = wavenumber * (s - start) + phase
-    sn = math.sin(arg)
+    return sinusoid_of(math.sin(arg), math.cos(arg), s, amplitude, wavenumber, start, fade, end)
+
+
+@jit
+def sinusoid_of(sn, cs, s, amplitude, wavenumber, start, fade, end):
+    """:func:`sinusoid` from the sine and cosine of its argument ``k (s - start) + phase``
+    (:func:`railforce.solver.rhs.case_eval` has them for every wheelset from one pair, by the
+    angle-difference formulas: the wheelsets of a car see one sinusoid at fixed lags)."""
     f = amplitude * sn
-    df = amplitude * wavenumber * math.cos(arg)
+    df = amplitude * wavenumber * cs
     ddf = -amplitude * wavenumber**2 * sn
     w, dw, ddw = window(s, start, fade, end, fade)
     return f * w, df * w + f * dw, ddf * w + 2.0 * df * dw + f * ddw
