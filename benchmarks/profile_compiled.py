@@ -44,20 +44,12 @@ def _child(law: str, seconds: float, out: Path) -> None:
     """Build, compile, map, dump, then integrate the case for ``seconds``."""
     for p in (ROOT, ROOT / "benchmarks"):
         sys.path.insert(0, str(p))
-    import dataclasses
-
     import numpy as np
     import run as b
     from numba.core.registry import CPUDispatcher
 
     veh = b.vehicle()
-    params = b.parameters([30.0], 6e-3)
-    if law != "paper":
-        creep = dataclasses.replace(params.creep, law=np.array([1]), saturation=np.array([2]))
-        params = dataclasses.replace(params, creep=creep)
-        if law == "profile":
-            params = dataclasses.replace(params, contact_tables=b.profile_tables(veh))
-    fast = b.FastBatchedModel(veh, params)
+    fast = b.FastBatchedModel(veh, b.law_parameters(veh, law))
     x0 = np.zeros((1, 2 * fast.nf))
     t_out = b.t_grid(10.0)
     fast.integrate(x0, t_out[:3], **b.SOLVER)
@@ -106,9 +98,10 @@ def _samples(data: Path):
 
 def _report(out: Path, annotate: str | None, top: int) -> None:
     samples = list(_samples(out / "perf.data"))
+    libm = ("__ieee754_", "__atan", "__sin", "__cos", "__exp", "__log", "pow@", "atan@",
+            "sin@", "cos@", "exp@", "log@", "sincos@")
     by_sym = collections.Counter(sym for _, sym in samples
-                                 if sym.startswith("_ZN9railforce") or "_fma" in sym
-                                 or sym.startswith(("pow", "atan", "sin", "cos", "exp")))
+                                 if sym.startswith(("_ZN9railforce", *libm)))
     total = sum(by_sym.values())
     print(f"{total} samples in railforce's compiled code and libm")
     for sym, n in by_sym.most_common(top):

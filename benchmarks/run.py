@@ -32,6 +32,7 @@ Nothing here asserts: it measures and prints. docs/performance.md records a full
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import platform
@@ -218,6 +219,20 @@ def profile_tables(veh):
     if tables.index.shape[1] != veh.n_wheelsets:
         raise ValueError("samples/dpkr2-profiles.yaml is not the benchmark's vehicle")
     return tables
+
+
+def law_parameters(veh, law):
+    """Case (a)'s parameters (30 m/s, 6 mm) under ``law``: ``paper`` (the preset's Eq. (18)),
+    ``kalkerpolach`` (Kalker's coefficients saturated by Polach), ``profile`` (the same on the
+    tables of :func:`profile_tables`). benchmarks/versions.py keeps its own copy, for trees
+    older than this function."""
+    params = parameters([30.0], 6e-3)
+    if law != "paper":
+        creep = dataclasses.replace(params.creep, law=np.array([1]), saturation=np.array([2]))
+        params = dataclasses.replace(params, creep=creep)
+        if law == "profile":
+            params = dataclasses.replace(params, contact_tables=profile_tables(veh))
+    return params
 
 
 def bench_curve(veh, quick):
