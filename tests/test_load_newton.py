@@ -26,7 +26,7 @@ from railforce.contact.creep import (
 )
 from railforce.contact.wheel import creep_forces, creep_forces_slope, curvature_bound
 from railforce.solver import BatchedModel, BatchParameters
-from railforce.solver.kernel import FastBatchedModel
+from railforce.solver.kernel import FastBatchedModel, subset_parameters
 from railforce.solver.model import LOAD_TOLERANCE
 from railforce.solver.rhs import _SUMY, case_eval, pack, scratch
 from railforce.track import SinusoidSet
@@ -146,7 +146,7 @@ def test_curvature_bound_of_the_creep_forces(sat, exponent):
     assert worst >= 0.4 * k
 
 
-def _at_rest_guess(model, t, x, guess):
+def _sum_y_after_one_evaluation(model, t, x, guess):
     """case_eval of case 0 at (t, x) without its outputs, one evaluation of the creep forces
     per wheelset at most, each wheelset's first guess ``guess`` (nws,): the sum(Y) returned."""
     P = pack(model, LOAD_TOLERANCE, 1)
@@ -167,11 +167,7 @@ def test_an_unevaluated_newton_step_is_accepted_only_within_the_tolerance(law, s
     t_out = np.linspace(0.0, 1.0, 201)
     X = FastBatchedModel(model.vehicle, model.params).integrate(
         np.zeros((model.n, 2 * model.nf)), t_out, rtol=1e-6, atol=1e-9, max_step=1e-3).X
-    one = dataclasses.replace(model.params, speed=model.params.speed[:1])
-    one = BatchedModel(model.vehicle, dataclasses.replace(
-        one, creep=_first(one.creep), clearance=one.clearance[:1],
-        rail_stiffness=one.rail_stiffness[:1], rail_damping=one.rail_damping[:1],
-        excitation=_first_case(model.params.excitation)))
+    one = BatchedModel(model.vehicle, subset_parameters(model.params, [0]))
     full = pack(one, LOAD_TOLERANCE, 40)
     tol = LOAD_TOLERANCE * one.q0.sum(axis=-1).ravel()
     for k in (60, 120, 200):  # after the run-in, in and out of flange contact
@@ -179,21 +175,8 @@ def test_an_unevaluated_newton_step_is_accepted_only_within_the_tolerance(law, s
         sc = scratch(full)
         case_eval(0, t, x, full, sc, True)  # the converged answer (outputs: no shortcut)
         root = sc[7][:, _SUMY].copy()
-        near = _at_rest_guess(one, t, x, root + 0.05)
+        near = _sum_y_after_one_evaluation(one, t, x, root + 0.05)
         assert np.all(np.abs(near - root) <= 2 * tol), (t, (near - root) / tol)
-        far = _at_rest_guess(one, t, x, root + 1e3)
+        far = _sum_y_after_one_evaluation(one, t, x, root + 1e3)
         assert np.all(np.abs(far - root) > 1e3 * tol), (t, (far - root) / tol)
 
-
-def _first(creep):
-    """The first case's creep parameters."""
-    return dataclasses.replace(creep, **{f.name: np.asarray(getattr(creep, f.name))[:1]
-                                         for f in dataclasses.fields(creep)
-                                         if np.ndim(getattr(creep, f.name)) > 0})
-
-
-def _first_case(ex):
-    """The first case's sinusoids."""
-    keep = ex.case == 0
-    return SinusoidSet(n_cases=1, **{f.name: getattr(ex, f.name)[keep]
-                                     for f in dataclasses.fields(ex) if f.name != "n_cases"})
