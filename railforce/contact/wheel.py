@@ -179,7 +179,9 @@ def curvature_bound(exponent, mode):
     bounds the remainder of the forces' linear extrapolation in the load, by which
     :func:`wheelset_contact` accepts a Newton step without evaluating the forces again."""
     q = exponent - 1.0
-    a1, a2 = SAT_SLOPE_SUP[mode] if 0 <= mode < 3 else (1.0, 1.0)
+    # (the modes as saturation_slope reads them: any other than none and SHE is Polach)
+    a1, a2 = SAT_SLOPE_SUP[mode if mode == SAT_NONE or mode == SAT_SHEN_HEDRICK_ELKINS
+                           else SAT_POLACH]
     return abs(q) * (exponent + abs(exponent + 2.0 * q) * a1 + abs(q) * a2)
 
 
