@@ -1454,10 +1454,12 @@ def climb_section(case, summary: dict, result, lang: Lang,
                                  what=L.join([t(f"cs_at_{w}") for w in what]),
                                  time=L.qty(float(result.t[k]), "s", 3),
                                  x=L.qty(float(x_ws[k]), "m", 2))})
-    mode = (derailed_event or {}).get("mode")
-    why = (t("cs_why_derailed_wheel_drop") if mode == "wheel drop" else t("cs_why_derailed")) \
-        if derailed else t(
-        "cs_why_lift", lift=L.qty(float(np.nanmax(h["lift"][:, i, j])) * 1e3, "mm", 2))
+    if not derailed:
+        why = t("cs_why_lift", lift=L.qty(float(np.nanmax(h["lift"][:, i, j])) * 1e3, "mm", 2))
+    elif derailed_event.get("mode") == "wheel drop":
+        why = t("cs_why_derailed_wheel_drop")
+    else:
+        why = t("cs_why_derailed")
     text = t("cs_text", ws=ws, side=side_name, why=why,
              taken=t("cs_shift") if has_shift else t("cs_no_shift"))
     gif = animation_name(names, (i, j))
