@@ -11,7 +11,6 @@ Ukrainian report is rendered for the ``-m slow`` tests only).
 from __future__ import annotations
 
 import base64
-import functools
 import html as html_lib
 import json
 import re
@@ -23,6 +22,7 @@ import pytest
 import yaml
 from conftest import SAMPLES, lateral_sinusoid, paper_case
 from pypdf import PdfReader
+from test_report import LazyPages
 from typer.testing import CliRunner
 
 from railforce.cli import app
@@ -84,38 +84,19 @@ def curve(tmp_path_factory):
     data["distance"] = "150 m"
     folder, summary = _simulate(tmp, data, "curve")
     assert summary["curves"] and summary["curves"][0]["wheelsets"][-1]["samples"] > 0
-    out = {lang: _Rendered(folder, lang, tmp / f"{lang}.pdf") for lang in ("en", "uk")}
-    out["en"].text  # noqa: B018 - the English report at once; the Ukrainian one when read
-    return SimpleNamespace(folder=folder, summary=summary, **out)
 
-
-class _Rendered:
-    """One language's report, rendered with recomputation forbidden when a test first reads
-    it: its HTML and figures, then its PDF's text."""
-
-    def __init__(self, folder, lang, pdf):
-        self._folder, self._lang, self._pdf = folder, lang, pdf
-
-    @functools.cached_property
-    def html(self):
+    def render(lang):  # with every function that would recompute the curve made to fail
         with pytest.MonkeyPatch.context() as mp:
             _forbid_recomputation(mp)
-            html, kind, warnings = render_html(self._folder, lang=self._lang,
-                                               report_date=date(2024, 1, 2))
-        assert kind == "simulate" and warnings == []
-        return html
+            html, kind, warnings = render_html(folder, lang=lang, report_date=date(2024, 1, 2))
+            assert kind == "simulate" and warnings == []
+            write_pdf(html, tmp / f"{lang}.pdf")
+        return SimpleNamespace(html=html, text=_pdf_text(tmp / f"{lang}.pdf"),
+                               svg=_svg_texts(html))
 
-    @functools.cached_property
-    def svg(self):
-        return _svg_texts(self.html)
-
-    @functools.cached_property
-    def text(self):
-        html = self.html
-        with pytest.MonkeyPatch.context() as mp:
-            _forbid_recomputation(mp)
-            write_pdf(html, self._pdf)
-        return _pdf_text(self._pdf)
+    # the English report at once, the Ukrainian one when a test first reads it
+    return SimpleNamespace(folder=folder, summary=summary,
+                           reports=LazyPages(render, en=render("en")))
 
 
 #: the tests of the Ukrainian report (~15 s more: its HTML, its PDF read back) run with
@@ -132,7 +113,7 @@ PAIRS = {"guiding_force_kN": 2, "outer_y_q": 3, "outer_wheel_load_kN": 2,
 @pytest.mark.parametrize("lang", LANGS)
 def test_the_curve_table_shows_the_curves_block_as_summary_json_holds_it(curve, lang):
     L = Lang(lang)
-    text = getattr(curve, lang).text
+    text = curve.reports[lang].text
     assert L.t("r_curves") in text and L.t("r_histories_curved") in text
     for c in curve.summary["curves"]:
         for value in (L.qty(c["radius_m"], "m", 1), L.qty(c["cant_mm"], "mm", 1),
@@ -158,7 +139,7 @@ def test_the_curve_table_shows_the_curves_block_as_summary_json_holds_it(curve, 
 @pytest.mark.parametrize("lang", LANGS)
 def test_the_track_plan_and_the_shading_of_every_force_plot(curve, lang):
     L = Lang(lang)
-    report = getattr(curve, lang)
+    report = curve.reports[lang]
     assert 'id="fig-track-plan"' in report.html
     plan = report.svg["fig-track-plan"]
     for key in ("ax_curvature", "ax_cant", "ax_unbalanced", "lg_circular", "lg_transition"):
@@ -201,7 +182,7 @@ def test_a_straight_case_has_no_curve_section_figure_or_shading(curve, tmp_path)
     for fid, content in svg.items():
         assert L.t("lg_circular") not in content and L.t("lg_transition") not in content, fid
     # ... while the curved case has them (this test fails where curves are not reported)
-    assert 'id="fig-track-plan"' in curve.en.html
+    assert 'id="fig-track-plan"' in curve.reports["en"].html
 
 
 def test_a_curves_block_without_what_the_report_reads_is_named(curve):
@@ -225,7 +206,7 @@ def test_the_model_section_describes_curved_track(curve, lang):
     # on 1ce1c6b the model section of a curve case said "running at constant speed on
     # straight track" and listed "Curves and cant" first among what the model does not cover
     L = Lang(lang)
-    text = getattr(curve, lang).text
+    text = curve.reports[lang].text
     straight, curved = L.t("m_scope"), L.t("m_scope_curved")
     d = next(i for i, (a, b) in enumerate(zip(straight, curved, strict=False)) if a != b)
     assert _flat(curved[d:d + 40]) in text
