@@ -398,7 +398,7 @@ def test_sampled_spline_edges_and_nodes(dpkr2):
     # round-off
     from railforce.solver.model import LOAD_TOLERANCE
 
-    model = BatchedModel(dpkr2, params)
+    model = fast.reference  # the BatchedModel it was built from
     f_tol = 2.0 * LOAD_TOLERANCE * model.q0.sum(axis=-1).max()  # [N]
     a_tol = f_tol * np.max(model.minv) * (1.0 + 2.0 * np.max(model.l0))
     for s_lead in (smp.s0[1], smp.s0[1] + 37 * DS, last - 1e-12, last, last + 1e-9,
