@@ -49,20 +49,29 @@ from railforce.contact.wheel import (  # noqa: E402
 )
 from railforce.solver.kernel import FastBatchedModel  # noqa: E402
 from railforce.solver.model import LOAD_PASSES, LOAD_TOLERANCE  # noqa: E402
-from railforce.solver.rhs import _TDW, _TW0, case_eval, pack, scratch  # noqa: E402
+from railforce.solver.rhs import (  # noqa: E402
+    _TDW,
+    _TW0,
+    case_eval,
+    pack,
+    scratch,
+    scratch_parts,
+    unflatten,
+)
 
 
 @njit
 def _rhs_loop(P, X, t, cold, reps):
     sc = scratch(P)
+    parts = scratch_parts(P, sc)
     acc = 0.0
     for _ in range(reps):
         for k in range(X.shape[0]):
             if cold:  # drop the first guess: Newton from 0
-                for i in range(sc[13].shape[1]):
-                    sc[13][0, i, 3] = np.nan
+                for i in range(parts.warm.shape[1]):
+                    parts.warm[0, i, 3] = np.nan
             case_eval(0, t[k], X[k], P, sc, False)
-            acc += sc[5][0]
+            acc += parts.qdd[0]
     return acc
 
 
@@ -151,7 +160,8 @@ def main(argv=None):
     xi = rng.uniform(-2e-3, 2e-3, n)
     w = rng.uniform(-5e-3, 9e-3, n)  # outward displacement [m]
     h = rng.uniform(1e3, 6e4, n)  # flange force [N]
-    ftab = P.ftab
+    A = unflatten(P)
+    ftab = A.ftab
     rows = {
         "case_eval, first guess from the history": (_rhs_loop, (P, X, t, False), X.shape[0]),
         "case_eval, Newton from 0": (_rhs_loop, (P, X, t, True), X.shape[0]),
@@ -160,7 +170,7 @@ def main(argv=None):
         "creep_forces_slope, Kalker + Polach": (_creep_loop, (q, cr, xi), n),
         "load_power Q^(2/3) (pow)": (_pow_loop, (q,), n),
         "atan": (_atan_loop, (q,), n),
-        "table_row": (_table_loop, (P.tab, w, P.cp[0, _TW0], P.cp[0, _TDW]), n),
+        "table_row": (_table_loop, (A.tab, w, A.cp[0, _TW0], A.cp[0, _TDW]), n),
         "flange_creep, FASTSIM table": (_flange_loop, (h, cr, xi, ftab), n),
     }
     out = {}

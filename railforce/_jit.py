@@ -27,7 +27,8 @@ import hashlib
 import os
 from pathlib import Path
 
-__all__ = ["CACHE_DIR", "COMPILED_MODULES", "HAVE_NUMBA", "flat_arrays", "jit", "jit_leaf"]
+__all__ = ["CACHE_DIR", "COMPILED_MODULES", "HAVE_NUMBA", "flat_arrays", "jit", "jit_inline",
+           "jit_leaf", "view"]
 
 #: The modules with compiled functions, relative to the package: their sources make the key of
 #: the compiled cache.
@@ -108,3 +109,61 @@ def jit_leaf(func):
     if _numba_njit is None:  # pragma: no cover
         return func
     return _numba_njit(cache=True, nogil=True, error_model="numpy", _nrt=False)(func)
+
+
+def jit_inline(func):
+    """:func:`jit_leaf`, inlined into each caller by numba (``inline="always"``), for the
+    small functions that make views of a caller's arrays (railforce.solver.rhs.arrays): a
+    call that returns a tuple of views writes each view's 7-11 words to memory and reads them
+    back. A call of an inlined function must have at most 30 arguments (CPython passes more
+    as one tuple, which numba does not inline)."""
+    if _numba_njit is None:  # pragma: no cover
+        return func
+    return _numba_njit(cache=True, nogil=True, error_model="numpy", _nrt=False,
+                       inline="always")(func)
+
+
+if HAVE_NUMBA:
+    from numba.core import cgutils, types
+    from numba.core.imputils import impl_ret_borrowed
+    from numba.extending import intrinsic
+    from numba.np.arrayobj import make_array, populate_array
+
+    @intrinsic
+    def view(typingctx, buf, offset, shape):
+        """``buf[offset:offset + prod(shape)].reshape(shape)`` for a contiguous 1-D ``buf``:
+        a C-ordered view, made without numba's ``reshape``, which calls two helpers (a
+        normalisation of the shape and a C function that checks it) on every call. The
+        caller gives a shape that fits in ``buf``; nothing is checked."""
+        if not (isinstance(buf, types.Array) and buf.ndim == 1 and buf.layout in "CA"
+                and isinstance(offset, types.Integer)
+                and isinstance(shape, types.UniTuple)
+                and isinstance(shape.dtype, types.Integer)):
+            return None
+        nd = shape.count
+        out = types.Array(buf.dtype, nd, "C")
+
+        def codegen(context, builder, sig, args):
+            src = make_array(buf)(context, builder, args[0])
+            dst = make_array(out)(context, builder)
+            dims = [context.cast(builder, d, shape.dtype, types.intp)
+                    for d in cgutils.unpack_tuple(builder, args[2], nd)]
+            item = context.get_constant(types.intp, context.get_abi_sizeof(
+                context.get_data_type(buf.dtype)))
+            strides = [item] * nd
+            for k in range(nd - 2, -1, -1):
+                strides[k] = builder.mul(strides[k + 1], dims[k + 1])
+            start = context.cast(builder, args[1], offset, types.intp)
+            populate_array(dst, data=cgutils.gep_inbounds(builder, src.data, start),
+                           shape=dims, strides=strides, itemsize=item,
+                           meminfo=src.meminfo, parent=src.parent)
+            return impl_ret_borrowed(context, builder, out, dst._getvalue())
+
+        return out(buf, offset, shape), codegen
+else:  # pragma: no cover - without numba
+    def view(buf, offset, shape):
+        """``buf[offset:offset + prod(shape)].reshape(shape)`` (see the compiled version)."""
+        size = 1
+        for d in shape:
+            size *= int(d)
+        return buf[int(offset):int(offset) + size].reshape(tuple(int(d) for d in shape))

@@ -28,7 +28,7 @@ from railforce.contact.wheel import creep_forces, creep_forces_slope, curvature_
 from railforce.solver import BatchedModel, BatchParameters
 from railforce.solver.kernel import FastBatchedModel, subset_parameters
 from railforce.solver.model import LOAD_TOLERANCE
-from railforce.solver.rhs import _SUMY, case_eval, pack, scratch
+from railforce.solver.rhs import _SUMY, case_eval, pack, scratch, scratch_parts
 from railforce.track import SinusoidSet
 from railforce.vehicle import assemble
 
@@ -152,9 +152,10 @@ def _sum_y_after_one_evaluation(model, t, x, guess):
     P = pack(model, LOAD_TOLERANCE, 1)
     sc = scratch(P)
     for i, g in enumerate(guess):
-        sc[13][0, i] = [t - 1e-3, g, t - 5e-4, g]
+        scratch_parts(P, sc).warm[0, i] = [t - 1e-3, g, t - 5e-4, g]
     case_eval(0, t, x, P, sc, False)
-    return sc[13][0, :, 3].copy()  # (rhs._remember keeps what wheelset_contact returned)
+    # (rhs._remember keeps what wheelset_contact returned)
+    return scratch_parts(P, sc).warm[0, :, 3].copy()
 
 
 @pytest.mark.parametrize("law,saturation", [(0, SAT_NONE), (1, SAT_POLACH)])
@@ -174,7 +175,7 @@ def test_an_unevaluated_newton_step_is_accepted_only_within_the_tolerance(law, s
         t, x = t_out[k], X[k, 0]
         sc = scratch(full)
         case_eval(0, t, x, full, sc, True)  # the converged answer (outputs: no shortcut)
-        root = sc[7][:, _SUMY].copy()
+        root = scratch_parts(full, sc).wheelset[:, _SUMY].copy()
         near = _sum_y_after_one_evaluation(one, t, x, root + 0.05)
         assert np.all(np.abs(near - root) <= 2 * tol), (t, (near - root) / tol)
         far = _sum_y_after_one_evaluation(one, t, x, root + 1e3)

@@ -23,7 +23,7 @@ from railforce.contact.wheel import W_FLANGE_HORIZONTAL, W_TREAD_LOAD, W_WHEEL_L
 from railforce.solver import BatchedModel, BatchParameters
 from railforce.solver.kernel import FastBatchedModel
 from railforce.solver.model import LOAD_PASSES, LOAD_TOLERANCE
-from railforce.solver.rhs import _SUMY, case_eval, pack, scratch
+from railforce.solver.rhs import _SUMY, case_eval, pack, scratch, scratch_parts
 from railforce.track import SinusoidSet
 from railforce.vehicle import assemble
 
@@ -50,7 +50,8 @@ def _history(law, saturation):
 def _outputs(t, x, P, sc):
     """case_eval's full outputs of case 0: (wheel quantities (nws, fields, 2), sum(Y) (nws,))."""
     case_eval(0, t, x, P, sc, True)
-    return sc[6].copy(), sc[7][:, _SUMY].copy()
+    parts = scratch_parts(P, sc)
+    return parts.wheel.copy(), parts.wheelset[:, _SUMY].copy()
 
 
 def _residual(model, wheel):
@@ -100,7 +101,7 @@ def test_the_forces_do_not_depend_on_the_guess(law, saturation):
         for name, wm in (("wild", [t - 1e-3, -5e5, t - 5e-4, 5e5]),
                          ("nan", [np.nan] * 4), ("inf", [t - 1e-3, 0.0, t - 5e-4, np.inf])):
             sc = scratch(P)
-            sc[13][0] = wm
+            scratch_parts(P, sc).warm[0] = wm
             guesses[name] = sc
         for name, sc in guesses.items():
             wheel, sum_y = _outputs(t, x, P, sc)

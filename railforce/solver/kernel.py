@@ -51,10 +51,13 @@ from railforce.solver.model import _NO_OUTS, BatchedModel, BatchParameters
 from railforce.solver.rhs import (
     _CSET,
     PEAK_FIELDS,
+    arrays,
     batch_eval,
     case_eval,
     peak_values,
     scratch,
+    scratch_parts,
+    scratch_views,
 )
 
 njit = _jit  # railforce's compile options (railforce._jit.jit)
@@ -134,11 +137,11 @@ def group_by_speed(speed, ratio=1.5, max_size=None) -> list[np.ndarray]:
 # 400 words on the stack per call, and each level of calls costs that again.
 # ----------------------------------------------------------------------------------------
 @jit_leaf
-def _group_rhs(cases, t, Xg, P, out, sc):
+def _group_rhs(cases, t, Xg, P, out, sb):
     nf = P.nf
-    qdd = sc[5]
+    qdd = scratch_views(P, sb)[5]
     for g in range(cases.size):
-        case_eval(cases[g], t, Xg[g], P, sc, False)
+        case_eval(cases[g], t, Xg[g], P, sb, False)
         for j in range(nf):
             out[g, j] = Xg[g, nf + j]
             out[g, nf + j] = qdd[j]
@@ -156,17 +159,18 @@ def _bad_case(X, limit):
 
 
 @njit
-def _record(t, cases, X, P, peaks, t_start, sc):
+def _record(t, cases, X, P, peaks, t_start, sb):
     """At an output time: update the running extremes. The integrators call it only when
     there are extremes to keep: a call of this njit function reference-counts ``P`` and the
     scratch (about 50 arrays, docs/performance.md section 5): about 3 % of the benchmark's
     case when it was called at every output time to store the states."""
     outs = np.empty((len(PEAK_FIELDS), P.nws, 2))
+    sc = scratch_parts(P, sb)
     for g in range(cases.size):
         if t < t_start[g]:
             continue
-        case_eval(cases[g], t, X[g], P, sc, True)
-        peak_values(sc[6], sc[7], outs)
+        case_eval(cases[g], t, X[g], P, sb, True)
+        peak_values(sc.wheel, sc.wheelset, outs)
         pk = peaks[g]
         for i in range(P.nws):
             for j in range(2):
@@ -191,28 +195,30 @@ def _on_climb(cases, P):
     an njit function (it takes ``P`` and the scratch, about 50 arrays, each reference-counted
     on entry and exit: docs/performance.md, section 5) it cost 4-5 % of the benchmark's case
     on the conicity model, where the test has nothing to do."""
+    wsp = arrays(P).wsp
     for g in range(cases.size):
-        if P.wsp[cases[g], 0, _CSET] >= 0.0:
+        if wsp[cases[g], 0, _CSET] >= 0.0:
             return True
     return False
 
 
 @jit_leaf
-def _derailed(cases, t, X, P, sc, stats, k, tmp, evaluate):
+def _derailed(cases, t, X, P, sb, stats, k, tmp, evaluate):
     """Index (in the group) of the first case on the climb contact in which a wheel has
     derailed at ``t`` (a positive margin, railforce.climb.vehicle.wheelset_climb), -1 if none;
     the wheelset, the side and the output index ``k`` being integrated toward go to
-    ``stats[8:11]``. The margins are each case's from its last evaluation (``sc[15]``, per
-    case): dopri5's last stage is evaluated at the accepted state (FSAL), so it passes
+    ``stats[8:11]``. The margins are each case's from its last evaluation (part 15 of the
+    scratch, per case): dopri5's last stage is evaluated at the accepted state (FSAL), so it passes
     ``evaluate=False``; RK4 (``evaluate=True``) evaluates the state ``X`` first, through
     _group_rhs (one case at a time: no other inlined copy of the kernel)."""
-    margin = sc[15]
+    margin = scratch_views(P, sb)[15]
+    wsp = arrays(P).wsp
     for g in range(cases.size):
         c = cases[g]
-        if P.wsp[c, 0, _CSET] < 0.0:
+        if wsp[c, 0, _CSET] < 0.0:
             continue
         if evaluate:
-            _group_rhs(cases[g:g + 1], t, X[g:g + 1], P, tmp, sc)
+            _group_rhs(cases[g:g + 1], t, X[g:g + 1], P, tmp, sb)
         for i in range(P.nws):
             for j in range(2):
                 if margin[c, i, j] > 0.0:
@@ -235,7 +241,7 @@ def _fail(stats, state, code, case, t, h):
 
 @njit
 def _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit, P,
-                  store, peaks, t_start, stats, sc):
+                  store, peaks, t_start, stats, sb):
     """Outputs ``k0 .. k1-1`` of the Dormand-Prince loop of integrators._dopri5, compiled.
 
     ``X`` (ng, ns) and ``K`` (7, ng, ns) carry the state and the stages between chunks
@@ -245,8 +251,9 @@ def _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit
     """
     ng, ns = X.shape
     nf = P.nf
-    qdd = sc[5]
+    qdd = scratch_parts(P, sb).qdd
     Xi = np.empty((ng, ns))
+    acc = np.empty(ns)
     t = state[0]
     h = state[1]
     climb = _on_climb(cases, P)
@@ -262,16 +269,21 @@ def _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit
                 h_try = t_end - t
             for i in range(1, 7):
                 for g in range(ng):
+                    # sum_m A[i, m] K[m] in the order of m for each j, the loop over j
+                    # innermost so that it runs on vectors (section 5.6)
                     for j in range(ns):
-                        a = 0.0
-                        for m in range(i):
-                            a += _A_MAT[i, m] * K[m, g, j]
-                        Xi[g, j] = X[g, j] + h_try * a
+                        acc[j] = 0.0
+                    for m in range(i):
+                        a = _A_MAT[i, m]
+                        for j in range(ns):
+                            acc[j] += a * K[m, g, j]
+                    for j in range(ns):
+                        Xi[g, j] = X[g, j] + h_try * acc[j]
                 # (_group_rhs written out: each call passes P and the scratch, some 400
                 # words on the stack, and one level of it was 5 % of the time)
                 ti = t + _C_VEC[i] * h_try
                 for g in range(ng):
-                    case_eval(cases[g], ti, Xi[g], P, sc, False)
+                    case_eval(cases[g], ti, Xi[g], P, sb, False)
                     for j in range(nf):
                         K[i, g, j] = Xi[g, nf + j]
                         K[i, g, nf + j] = qdd[j]
@@ -279,14 +291,19 @@ def _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit
             # X_new = Xi (FSAL); error norm: RMS per case, the worst case governs
             err = 0.0
             for g in range(ng):
-                acc_e = 0.0
                 for j in range(ns):
-                    e = 0.0
-                    for m in range(7):
-                        e += _E_VEC[m] * K[m, g, j]
-                    e = h_try * e
+                    acc[j] = 0.0
+                for m in range(7):
+                    a = _E_VEC[m]
+                    for j in range(ns):
+                        acc[j] += a * K[m, g, j]
+                for j in range(ns):
+                    e = h_try * acc[j]
                     scale = atol + rtol * max(abs(X[g, j]), abs(Xi[g, j]))
-                    acc_e += (e / scale) ** 2
+                    acc[j] = (e / scale) ** 2
+                acc_e = 0.0
+                for j in range(ns):  # the sum in the order of j
+                    acc_e += acc[j]
                 eg = math.sqrt(acc_e / ns)
                 if eg > err or math.isnan(eg):  # max; a NaN stays (as np.max)
                     err = eg
@@ -306,7 +323,7 @@ def _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit
                 if bad >= 0:
                     return _fail(stats, state, 1, bad, t, h)
                 if climb:  # the margins of stage 6, evaluated at the accepted X (FSAL)
-                    bad = _derailed(cases, t, X, P, sc, stats, k, Xi[:1], False)
+                    bad = _derailed(cases, t, X, P, sb, stats, k, Xi[:1], False)
                     if bad >= 0:
                         return _fail(stats, state, DERAILED, bad, t, h)
                 factor = min(5.0, 0.9 * err**-0.2) if err > 0 else 5.0
@@ -322,7 +339,7 @@ def _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit
         if store.shape[0] > 0:
             store[k - k0] = X
         if peaks.shape[0] > 0:
-            _record(t, cases, X, P, peaks, t_start, sc)
+            _record(t, cases, X, P, peaks, t_start, sb)
     state[0] = t
     state[1] = h
     return 0
@@ -330,7 +347,7 @@ def _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit
 
 @njit
 def _rk4_chunk(cases, t_out, k0, k1, X, K, state, h0, limit, P, store, peaks, t_start, stats,
-               sc):
+               sb):
     """Outputs ``k0 .. k1-1`` of integrators._rk4, compiled (``K`` is (4, ng, ns) scratch)."""
     ng, ns = X.shape
     Xs = np.empty((ng, ns))
@@ -358,7 +375,7 @@ def _rk4_chunk(cases, t_out, k0, k1, X, K, state, h0, limit, P, store, peaks, t_
                             for j in range(ns):
                                 Xs[g, j] = X[g, j] + h * K[2, g, j]
                         ti = t + h
-                    _group_rhs(cases, ti, Xs, P, K[i], sc)
+                    _group_rhs(cases, ti, Xs, P, K[i], sb)
                 for g in range(ng):
                     for j in range(ns):
                         X[g, j] = X[g, j] + h / 6 * (K[0, g, j] + 2 * K[1, g, j]
@@ -370,14 +387,14 @@ def _rk4_chunk(cases, t_out, k0, k1, X, K, state, h0, limit, P, store, peaks, t_
                 if bad >= 0:
                     return _fail(stats, state, 1, bad, t, 0.0)
                 if climb:
-                    bad = _derailed(cases, t, X, P, sc, stats, k, Xs[:1], True)
+                    bad = _derailed(cases, t, X, P, sb, stats, k, Xs[:1], True)
                     if bad >= 0:
                         return _fail(stats, state, DERAILED, bad, t, 0.0)
             t = t_out[k]
         if store.shape[0] > 0:
             store[k - k0] = X
         if peaks.shape[0] > 0:
-            _record(t, cases, X, P, peaks, t_start, sc)
+            _record(t, cases, X, P, peaks, t_start, sb)
     state[0] = t
     return 0
 
@@ -386,12 +403,12 @@ def _rk4_chunk(cases, t_out, k0, k1, X, K, state, h0, limit, P, store, peaks, t_
 def _integrate_chunk(rk4, cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, h0, limit,
                      P, store, peaks, t_start, stats):
     """The one compiled entry point of both integrators."""
-    sc = scratch(P)
+    sb = scratch(P)
     if rk4:
         return _rk4_chunk(cases, t_out, k0, k1, X, K, state, h0, limit, P, store, peaks,
-                          t_start, stats, sc)
+                          t_start, stats, sb)
     return _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit, P,
-                         store, peaks, t_start, stats, sc)
+                         store, peaks, t_start, stats, sb)
 
 
 # ----------------------------------------------------------------------------------------

@@ -25,7 +25,7 @@ from collections import namedtuple
 
 import numpy as np
 
-from railforce._jit import jit, jit_leaf
+from railforce._jit import jit, jit_inline, jit_leaf, view
 from railforce.climb.model import MAX_POINTS, N_RAIL_ROWS, N_REC, N_WHEEL_ROWS
 from railforce.climb.vehicle import N_META, N_PRM, wheelset_climb
 from railforce.contact.tables import TABLE_FIELDS
@@ -53,7 +53,9 @@ from railforce.track.compiled import (
     track_arrays,
 )
 
-__all__ = ["PEAK_FIELDS", "WHEELSET_FIELDS", "Packed", "batch_eval", "histories", "pack"]
+__all__ = ["PEAK_FIELDS", "WHEELSET_FIELDS", "Arrays", "Packed", "arrays", "batch_eval",
+           "histories", "pack", "scratch", "scratch_parts", "scratch_views",
+           "unflatten"]
 
 # per-wheelset parameters (last axis of Packed.wsp)
 # (then: each wheel's table of the profile contact, -1 for the conicity model; each wheel's
@@ -92,18 +94,38 @@ _NWF = len(WHEEL_FIELDS)
 #: wheelset i (k = 2 pi / wavelength of the component; lag_i of its case)
 _SIN_TURN = SIN_END + 1
 
-Packed = namedtuple(
-    "Packed",
+#: The arrays and numbers :func:`case_eval` reads, by name: made inside the compiled code by
+#: :func:`arrays` as views of a :class:`Packed` (whose fields are what is passed on each call).
+Arrays = namedtuple(
+    "Arrays",
     "nf nws af_ptr af_col af_val ap_ptr ap_col ap_val minv wsp cp ws_y ws_psi "
     "sin_ptr sin_ch sin smp_s0 smp_ds smp_val smp_curv ffk ffc root_width ramp "
     "load_tol load_passes nb bodies bidx dsg_ds dsg_val dsg_curv tab ftab "
     "clf cli",
 )
-# A namedtuple of arrays is passed by value, member by member: every field costs on every call
-# of case_eval (23 more fields cost 0.8 us of a 3 us right-hand side), so the curved track adds
-# few: its per-case numbers are columns of ``cp``, its per-body numbers one array ``bodies``
-# (n, nb, 5), its indices one array ``bidx`` (5, nb), and the elastic suspension rows share the
-# pattern of the full ones (``af_val``, ``ap_val`` are (nveh, 2, nnz): full, elastic).
+#: Arrays' arrays, each with its buffer in :class:`Packed` (``f`` float64, ``i`` int64, ``u``
+#: uint64) and its number of dimensions, in the order of :func:`arrays` and ``Packed.lay``.
+ARRAY_FIELDS = (
+    ("af_ptr", "u", 1), ("af_col", "u", 1), ("af_val", "f", 3), ("ap_ptr", "u", 1),
+    ("ap_col", "u", 1), ("ap_val", "f", 3), ("minv", "f", 2), ("wsp", "f", 3), ("cp", "f", 2),
+    ("ws_y", "i", 1), ("ws_psi", "i", 1), ("sin_ptr", "i", 1), ("sin_ch", "i", 1),
+    ("sin", "f", 2), ("smp_s0", "f", 1), ("smp_val", "f", 3), ("smp_curv", "f", 3),
+    ("ffk", "f", 3), ("ffc", "f", 3), ("bodies", "f", 3), ("bidx", "i", 2),
+    ("dsg_val", "f", 3), ("dsg_curv", "f", 3), ("tab", "f", 3), ("ftab", "f", 4),
+    ("clf", "f", 1), ("cli", "i", 1),
+)
+_CLI = 26  # ARRAY_FIELDS' cli
+_LAY = 5  # Packed.lay: per array its offset in its buffer and up to four dimensions
+#: What the compiled functions receive: the numbers of :class:`Arrays` and every array of it
+#: in three flat buffers (``f``, ``i``, ``u``) with the layout ``lay``. numba passes a
+#: namedtuple member by member and an array as its 7-11 words, so that each call of
+#: case_eval pushed some 390 words on the stack while Arrays was passed (about 6 % of the
+#: profile contact's time, docs/performance.md section 5.6); the views of :func:`arrays` cost
+#: a few instructions each.
+Packed = namedtuple(
+    "Packed",
+    "nf nws nb n load_passes root_width ramp load_tol smp_ds dsg_ds f i u lay",
+)
 
 
 def _csr(A, B):
@@ -275,7 +297,7 @@ def pack(model, load_tolerance: float, load_passes: int) -> Packed:
     cp[:, _CURVED] = np.asarray(model.curved, float)
     cp[:, _LAGREF] = lag.mean(axis=1)
     cp[:, _DSG0] = dsg_s0
-    return Packed(
+    return _flatten(Arrays(
         model.nf, nws, af_ptr, af_col, af_val, ap_ptr, ap_col, ap_val,
         per_vehicle(model.minv, 1), wsp, cp,
         np.asarray(model.ws_y, np.int64), np.asarray(model.ws_psi, np.int64),
@@ -288,38 +310,176 @@ def pack(model, load_tolerance: float, load_passes: int) -> Packed:
         np.concatenate([np.ravel(a).astype(float) for a in (clw, clr, clm, clh)]),
         np.concatenate([[clw.shape[0], clw.shape[3], clr.shape[3], clh.shape[2]],
                         np.ravel(cln)]).astype(np.int64),
-    )
+    ))
+
+
+_DTYPES = {"f": np.float64, "i": np.int64, "u": np.uint64}
+
+
+def _flatten(a: Arrays) -> Packed:
+    """:class:`Packed` of ``a``: its arrays one after the other in the buffer of their type,
+    with their offsets and shapes in ``lay`` (:func:`arrays` reads them back)."""
+    parts = {k: [] for k in _DTYPES}
+    size = dict.fromkeys(_DTYPES, 0)
+    lay = np.zeros((len(ARRAY_FIELDS), _LAY), np.int64)
+    for k, (name, kind, ndim) in enumerate(ARRAY_FIELDS):
+        v = np.asarray(getattr(a, name))
+        if v.ndim != ndim or v.dtype != _DTYPES[kind]:
+            raise TypeError(f"Packed: {name} is {v.dtype} {v.shape}, not {kind} of {ndim} axes")
+        lay[k, 0] = size[kind]
+        lay[k, 1:1 + ndim] = v.shape
+        parts[kind].append(v.ravel())
+        size[kind] += v.size
+    buf = {k: np.ascontiguousarray(np.concatenate(parts[k]) if parts[k] else np.zeros(0),
+                                   _DTYPES[k]) for k in _DTYPES}
+    return Packed(int(a.nf), int(a.nws), int(a.nb), int(a.cp.shape[0]), int(a.load_passes),
+                  float(a.root_width), float(a.ramp), float(a.load_tol), float(a.smp_ds),
+                  float(a.dsg_ds), buf["f"], buf["i"], buf["u"], lay.ravel())
+
+
+def unflatten(P: Packed) -> Arrays:
+    """The :class:`Arrays` of a :class:`Packed` in Python (numpy views of its buffers), for
+    inspection and tests; the compiled functions use :func:`arrays`."""
+    buf = {"f": P.f, "i": P.i, "u": P.u}
+    lay = P.lay.reshape(len(ARRAY_FIELDS), _LAY)
+    views = {}
+    for k, (name, kind, ndim) in enumerate(ARRAY_FIELDS):
+        shape = tuple(int(d) for d in lay[k, 1:1 + ndim])
+        o = int(lay[k, 0])
+        views[name] = buf[kind][o:o + int(np.prod(shape))].reshape(shape)
+    return Arrays(nf=P.nf, nws=P.nws, root_width=P.root_width, ramp=P.ramp,
+                  load_tol=P.load_tol, load_passes=P.load_passes, nb=P.nb, smp_ds=P.smp_ds,
+                  dsg_ds=P.dsg_ds, **views)
+
+
+@jit_inline
+def _v1(buf, lay, k):
+    """Array ``k`` of ARRAY_FIELDS with 1 axis, a view of its buffer (``_v2`` etc.: 2-4)."""
+    return view(buf, lay[_LAY * k], (lay[_LAY * k + 1],))
+
+
+@jit_inline
+def _v2(buf, lay, k):
+    return view(buf, lay[_LAY * k], (lay[_LAY * k + 1], lay[_LAY * k + 2]))
+
+
+@jit_inline
+def _v3(buf, lay, k):
+    return view(buf, lay[_LAY * k], (lay[_LAY * k + 1], lay[_LAY * k + 2], lay[_LAY * k + 3]))
+
+
+@jit_inline
+def _v4(buf, lay, k):
+    return view(buf, lay[_LAY * k], (lay[_LAY * k + 1], lay[_LAY * k + 2], lay[_LAY * k + 3],
+                                     lay[_LAY * k + 4]))
+
+
+@jit_inline
+def arrays(P):
+    """The :class:`Arrays` of a :class:`Packed`: views of its buffers (no array is created;
+    the caller keeps ``P`` alive), in the order of :data:`ARRAY_FIELDS`."""
+    f, i, u, y = P.f, P.i, P.u, P.lay
+    return Arrays(
+        P.nf, P.nws, _v1(u, y, 0), _v1(u, y, 1), _v3(f, y, 2), _v1(u, y, 3), _v1(u, y, 4),
+        _v3(f, y, 5), _v2(f, y, 6), _v3(f, y, 7), _v2(f, y, 8), _v1(i, y, 9), _v1(i, y, 10),
+        _v1(i, y, 11), _v1(i, y, 12), _v2(f, y, 13), _v1(f, y, 14), P.smp_ds, _v3(f, y, 15),
+        _v3(f, y, 16), _v3(f, y, 17), _v3(f, y, 18), P.root_width, P.ramp, P.load_tol,
+        P.load_passes, P.nb, _v3(f, y, 19), _v2(i, y, 20), P.dsg_ds, _v3(f, y, 21),
+        _v3(f, y, 22), _v3(f, y, 23), _v4(f, y, 24), _v1(f, y, 25), _v1(i, y, 26))
+
+
+@jit_inline
+def _scratch_offsets(P):
+    """Where each part of the scratch starts in its buffer, and its end (:func:`scratch_views`
+    gives the parts their shapes; a size that did not match a shape would fail there)."""
+    nf, nws, nb, n = P.nf, P.nws, P.nb, P.n
+    nu = P.i[P.lay[_LAY * _CLI] + 2]  # Arrays.cli[2]: the climb contact's rail grid
+    o1 = 4 * nws
+    o2 = o1 + 4 * nws
+    o3 = o2 + 4 * nws
+    o4 = o3 + 2 * nf + 4 * nws
+    o5 = o4 + 2 * nws
+    o6 = o5 + nf
+    o7 = o6 + nws * _NWF * 2
+    o8 = o7 + nws * len(WHEELSET_FIELDS)
+    o9 = o8 + 2 * nf + 4 * nws
+    o10 = o9 + nf
+    o11 = o10 + 3 * (nb + 1) * 5
+    o12 = o11 + 5 * nws
+    o13 = o12 + max(nws, nb + 1)
+    o14 = o13 + n * nws * 4
+    o15 = o14 + nu + 2 * MAX_POINTS * N_REC + 6
+    o16 = o15 + n * nws * 2
+    return (0, o1, o2, o3, o4, o5, o6, o7, o8, o9, o10, o11, o12, o13, o14, o15, o16)
 
 
 @jit
 def scratch(P):
-    """Work arrays of :func:`case_eval` (one set per thread)."""
-    nws = P.nws
-    return (np.empty((nws, 4)), np.empty((nws, 4)), np.empty((nws, 4)),
-            np.empty(2 * P.nf + 4 * nws), np.empty(2 * nws), np.empty(P.nf),
-            np.empty((nws, _NWF, 2)), np.empty((nws, len(WHEELSET_FIELDS))),
-            # curved track: the frame offsets [T, T'] in the layout of big, the inertial and
-            # gravity forces of the curve, the design geometry at each body and at the
-            # reference point (value, d/ds, d2/ds2 of each channel), and per wheelset
-            # curvature, d2(cant angle)/ds2, widening, d(widening)/ds, cant angle; track positions
-            np.zeros(2 * P.nf + 4 * nws), np.zeros(P.nf), np.zeros((3, P.nb + 1, 5)),
-            np.zeros((5, nws)), np.zeros(max(nws, P.nb + 1)),
-            # each case's and wheelset's sum(Y) of its last two evaluations at distinct times
-            # [t0, S0, t1, S1]: the first guess of the next one's wheel loads
-            # (wheel.wheelset_contact); nan: none yet
-            np.full((P.cp.shape[0], nws, 4), np.nan),
-            # the climb contact: the gap on a rail's grid, each wheel's contact regions, and
-            # the rail heads' displacements, rates and the wheels' lateral contact forces (one
-            # array, read back by climb_buffers: every field costs on every call); per case,
-            # each wheel's derailed margin (the flange tip's height above its rail's crown, or
-            # the wheel's edge inside its gauge point) at the case's last evaluation: the
-            # integrator's derailed test reads dopri5's last stage's (kernel._derailed)
-            np.zeros(P.cli[2] + 2 * MAX_POINTS * N_REC + 6), np.zeros((P.cp.shape[0], nws, 2)))
+    """The work array of :func:`case_eval` (one per thread): one buffer, whose parts
+    :func:`scratch_views` names (one array is passed on each call, not sixteen)."""
+    o = _scratch_offsets(P)
+    sb = np.zeros(o[16])
+    # each case's and wheelset's sum(Y) of its last two evaluations: none yet
+    sb[o[13]:o[14]] = np.nan
+    return sb
+
+
+@jit_inline
+def scratch_views(P, sb):
+    """The parts of the scratch ``sb`` of :func:`scratch`, as views:
+
+    0-2 the rail positions, velocities and accelerations under each wheelset (nws, 4);
+    3 ``big = [q, q', qp, qp']``; 4 the prescribed coordinates' suspension forces; 5 the
+    accelerations (nf,); 6 the per-wheel outputs (nws, len(WHEEL_FIELDS), 2); 7 the
+    per-wheelset outputs (nws, len(WHEELSET_FIELDS)); curved track: 8 the frame offsets
+    ``[T, T']`` in the layout of big, 9 the inertial and gravity forces of the curve, 10 the
+    design geometry at each body and at the reference point (value, d/ds, d2/ds2 of each
+    channel), 11 per wheelset curvature, d2(cant angle)/ds2, widening, d(widening)/ds, cant
+    angle; 12 track positions; 13 each case's and wheelset's sum(Y) of its last two
+    evaluations at distinct times ``[t0, S0, t1, S1]``, the first guess of the next one's
+    wheel loads (wheel.wheelset_contact; nan: none yet); 14 the climb contact's gap on a
+    rail's grid, each wheel's contact regions, and the rail heads' displacements, rates and
+    the wheels' lateral contact forces (read back by climb_buffers); 15 per case each wheel's
+    derailed margin (the flange tip's height above its rail's crown, or the wheel's edge
+    inside its gauge point) at the case's last evaluation: the integrator's derailed test
+    reads dopri5's last stage's (kernel._derailed)."""
+    nws, nb, n = P.nws, P.nb, P.n
+    o = _scratch_offsets(P)
+    return (view(sb, o[0], (nws, 4)), view(sb, o[1], (nws, 4)), view(sb, o[2], (nws, 4)),
+            view(sb, o[3], (o[4] - o[3],)), view(sb, o[4], (o[5] - o[4],)),
+            view(sb, o[5], (o[6] - o[5],)), view(sb, o[6], (nws, _NWF, 2)),
+            view(sb, o[7], (nws, len(WHEELSET_FIELDS))), view(sb, o[8], (o[9] - o[8],)),
+            view(sb, o[9], (o[10] - o[9],)), view(sb, o[10], (3, nb + 1, 5)),
+            view(sb, o[11], (5, nws)), view(sb, o[12], (o[13] - o[12],)),
+            view(sb, o[13], (n, nws, 4)), view(sb, o[14], (o[15] - o[14],)),
+            view(sb, o[15], (n, nws, 2)))
+
+
+#: Parts of the scratch by name (:func:`scratch_parts`).
+ScratchParts = namedtuple("ScratchParts", "eta big qdd wheel wheelset warm margin")
+
+
+@jit
+def scratch_parts(P, sb):
+    """Parts 0, 3, 5, 6, 7, 13 and 15 of the scratch ``sb`` as :func:`scratch_views` gives
+    them, for the functions with numba's reference counts and for Python: the rail positions,
+    ``big``, the accelerations, the per-wheel and per-wheelset outputs, the first guesses of
+    the wheel loads and the derailed margins (:class:`ScratchParts`). (A view returned by a
+    function without reference counts, as scratch_views is, must not reach a function that
+    has them: it would release a reference it was never given.)"""
+    nws, n = P.nws, P.n
+    o = _scratch_offsets(P)
+    return ScratchParts(sb[o[0]:o[1]].reshape((nws, 4)), sb[o[3]:o[4]], sb[o[5]:o[6]],
+                        sb[o[6]:o[7]].reshape((nws, _NWF, 2)),
+                        sb[o[7]:o[8]].reshape((nws, len(WHEELSET_FIELDS))),
+                        sb[o[13]:o[14]].reshape((n, nws, 4)),
+                        sb[o[15]:o[16]].reshape((n, nws, 2)))
 
 
 @jit_leaf
-def curve_frames(c, t, P, tbig, fcurve, dsg, wsd, pos):
-    """The frames of a curved track (railforce.track.design) at time ``t`` for case ``c``.
+def curve_frames(c, t, packed, tbig, fcurve, dsg, wsd, pos):
+    """The frames of a curved track (railforce.track.design) at time ``t`` for case ``c`` of
+    the model ``packed`` (:class:`Packed`).
 
     Every body's coordinates are relative to the track frame at its own position
     ``s_b = v t - lag_b`` (the track's centre line at rail level, rolled by the cant). The
@@ -338,6 +498,7 @@ def curve_frames(c, t, P, tbig, fcurve, dsg, wsd, pos):
     preloads under the frames' relative rotations (the offsets act through the elastic
     stiffness only).
     """
+    P = arrays(packed)
     nf, nws = P.nf, P.nws
     v = P.cp[c, _V]
     for j in range(tbig.size):
@@ -446,24 +607,27 @@ def climb_buffers(cbuf, nu):
 
 
 @jit_leaf
-def case_eval(c, t, x, P, sc, full):
-    """Accelerations of case ``c`` at time ``t`` [s] for its state ``x`` (2 nf,).
+def case_eval(c, t, x, packed, sb, full):
+    """Accelerations of case ``c`` at time ``t`` [s] for its state ``x`` (2 nf,), with the
+    model ``packed`` (:class:`Packed`).
 
-    ``sc`` is the scratch of :func:`scratch`: the rail positions, velocities and accelerations
-    under each wheelset go to ``sc[0..2]`` (nws, 4), ``[q, q', qp, qp']`` to ``sc[3]``, the
-    accelerations to ``sc[5]`` (nf,). With ``full``, ``sc[6]`` (nws, len(WHEEL_FIELDS), 2)
-    receives every per-wheel quantity and ``sc[7]`` (nws, len(WHEELSET_FIELDS)) the frame
-    force (stiffness part, total), sum(Y) and the track position of each wheelset.
+    ``sb`` is the scratch of :func:`scratch`, whose parts :func:`scratch_views` names: the rail
+    positions, velocities and accelerations under each wheelset go to parts 0-2 (nws, 4),
+    ``[q, q', qp, qp']`` to part 3, the accelerations to part 5 (nf,). With ``full``, part 6
+    (nws, len(WHEEL_FIELDS), 2) receives every per-wheel quantity and part 7
+    (nws, len(WHEELSET_FIELDS)) the frame force (stiffness part, total), sum(Y) and the track
+    position of each wheelset.
     """
+    P = arrays(packed)
     nf, nws = P.nf, P.nws
     eta, vel, acc, big, fpres, qdd, wout, wsout, tbig, fcurve, dsg, wsd, pos, warm, cbuf, \
-        margin = sc
+        margin = scratch_views(packed, sb)
     npres = P.ap_ptr.size - 1  # 2 nws, or 0 with free wheelsets (contact.model: climb)
     iv = c if P.af_val.shape[0] > 1 else 0
     v = P.cp[c, _V]
     curved = P.cp[c, _CURVED] != 0.0
     if curved:
-        curve_frames(c, t, P, tbig, fcurve, dsg, wsd, pos)
+        curve_frames(c, t, packed, tbig, fcurve, dsg, wsd, pos)
     # rail irregularity at each wheelset, Eq. (4), (5) and the sampled track; d/dt = v d/ds
     for i in range(nws):
         pos[i] = v * t - P.wsp[c, i, _LAG]
@@ -640,18 +804,19 @@ def batch_eval(t, X, P, mode, out, outs, cases):
 
     One entry point for the three, so that numba compiles the kernel once, not three times.
     """
-    sc = scratch(P)
+    sb = scratch(P)
+    sc = scratch_parts(P, sb)
     nf = P.nf
     for g in range(X.shape[0]):
-        case_eval(cases[g], t, X[g], P, sc, mode == 2)
+        case_eval(cases[g], t, X[g], P, sb, mode == 2)
         if mode == 0:
             for j in range(nf):
                 out[g, j] = X[g, nf + j]
-                out[g, nf + j] = sc[5][j]
+                out[g, nf + j] = sc.qdd[j]
         elif mode == 1:
-            out[g] = sc[5]
+            out[g] = sc.qdd
         else:
-            peak_values(sc[6], sc[7], outs[g])
+            peak_values(sc.wheel, sc.wheelset, outs[g])
 
 
 @jit
@@ -660,18 +825,19 @@ def histories(t_out, X_out, P, qdd, eta, qp, wheel, wheelset):
     accelerations ``qdd`` (T, n, nf), the rail positions ``eta`` (T, n, nws, 4), the prescribed
     coordinates ``qp`` (T, n, 2 nws), ``wheel`` (T, n, len(WHEEL_FIELDS), nws, 2) and
     ``wheelset`` (T, n, len(WHEELSET_FIELDS), nws)."""
-    sc = scratch(P)
+    sb = scratch(P)
+    sc = scratch_parts(P, sb)
     nf, nws = P.nf, P.nws
     for k in range(t_out.size):
         for c in range(X_out.shape[1]):
-            case_eval(c, t_out[k], X_out[k, c], P, sc, True)
-            qdd[k, c] = sc[5]
-            eta[k, c] = sc[0]
+            case_eval(c, t_out[k], X_out[k, c], P, sb, True)
+            qdd[k, c] = sc.qdd
+            eta[k, c] = sc.eta
             for j in range(2 * nws):
-                qp[k, c, j] = sc[3][2 * nf + j]
+                qp[k, c, j] = sc.big[2 * nf + j]
             for i in range(nws):
                 for f in range(_NWF):
-                    wheel[k, c, f, i, 0] = sc[6][i, f, 0]
-                    wheel[k, c, f, i, 1] = sc[6][i, f, 1]
+                    wheel[k, c, f, i, 0] = sc.wheel[i, f, 0]
+                    wheel[k, c, f, i, 1] = sc.wheel[i, f, 1]
                 for f in range(len(WHEELSET_FIELDS)):
-                    wheelset[k, c, f, i] = sc[7][i, f]
+                    wheelset[k, c, f, i] = sc.wheelset[i, f]
