@@ -24,7 +24,13 @@ from railforce.contact.creep import (
     SAT_SHEN_HEDRICK_ELKINS,
     CreepParameters,
 )
-from railforce.contact.wheel import creep_forces, creep_forces_slope, curvature_bound
+from railforce.contact.wheel import (
+    creep_forces,
+    creep_forces_slope,
+    creep_forces_unit,
+    creep_unit,
+    third_derivative_bound,
+)
 from railforce.solver import BatchedModel, BatchParameters
 from railforce.solver.kernel import FastBatchedModel, subset_parameters
 from railforce.solver.model import LOAD_TOLERANCE
@@ -122,13 +128,41 @@ def test_three_evaluations_converge_most_wheelsets(law, saturation):
 
 @pytest.mark.parametrize("sat", [SAT_NONE, SAT_SHEN_HEDRICK_ELKINS, SAT_POLACH])
 @pytest.mark.parametrize("exponent", [0.5, 2.0 / 3.0])
-def test_curvature_bound_of_the_creep_forces(sat, exponent):
-    """|d2F/dQ2| <= K |F_lin| / Q^2 (curvature_bound) against central second differences of
-    creep_forces, from linear creep through the saturation (u from 1e-4 to about 40); and K
-    is not loose by more than 2.5x (it adds the sups of three terms, which no single u
-    reaches: 0.49 against 0.29 under Polach at p = 1/2)."""
+@pytest.mark.parametrize("creepage", [1e-7, 2e-4, 3e-3, 2e-2])
+def test_second_load_derivative_of_the_creep_forces(sat, exponent, creepage):
+    """d2F/dQ2 of creep_forces_unit (the curvature of the second-order step) against a
+    fourth-order central second difference of creep_forces, from nearly linear creep
+    through the saturation (u < 3 and u > 3 for Shen-Hedrick-Elkins); its forces and first
+    derivatives are creep_forces_slope's, bit for bit."""
     c_x, c_y, mu = 9.0e4, 8.0e4, 0.25
-    k = curvature_bound(exponent, sat)
+    for q in (2e4, 7e4):
+        args = (creepage, -0.7 * creepage, c_x, c_y, exponent, sat, mu)
+        unit = creep_unit(creepage, -0.7 * creepage, c_x, c_y)
+        fy, fx, k, dfy, dfx, lin, d2fy, d2fx = creep_forces_unit(
+            q, creepage, -0.7 * creepage, c_x, c_y, unit, exponent, sat, mu)
+        assert (fy, fx, k, dfy, dfx) == creep_forces_slope(q, *args)
+        assert lin == pytest.approx(q**exponent * unit, rel=1e-14)
+        h = 2e-3 * q
+        f = [np.array(creep_forces(q + j * h, *args)[:2]) for j in (-2, -1, 0, 1, 2)]
+        d2 = (-f[0] + 16 * f[1] - 30 * f[2] + 16 * f[3] - f[4]) / (12 * h * h)
+        # (abs: the size of F/Q^2 times 1e-4, the difference's own error where its stencil
+        # straddles the Shen-Hedrick-Elkins joint at u = 3, at which the third derivative
+        # jumps; there, fully saturated, F = mu Q and d2F/dQ2 is 0)
+        scale = (abs(fy) + abs(fx)) / q**2
+        assert d2fy == pytest.approx(d2[0], rel=1e-4, abs=1e-4 * scale)
+        assert d2fx == pytest.approx(d2[1], rel=1e-4, abs=1e-4 * scale)
+
+
+@pytest.mark.parametrize("sat", [SAT_NONE, SAT_SHEN_HEDRICK_ELKINS, SAT_POLACH])
+@pytest.mark.parametrize("exponent", [0.5, 2.0 / 3.0])
+def test_third_derivative_bound_of_the_creep_forces(sat, exponent):
+    """|d3F/dQ3| <= K3 |F_lin| / Q^3 (third_derivative_bound) against fourth-order central
+    third differences of creep_forces, from linear creep through the saturation (u from 1e-4
+    to about 40); and K3 is not loose by more than 4x (it adds the sups of four terms, which
+    no single u reaches: 0.375 against 1.27 under Shen-Hedrick-Elkins at p = 1/2, where the
+    fully saturated force mu Q has no third derivative at all)."""
+    c_x, c_y, mu = 9.0e4, 8.0e4, 0.25
+    k3 = third_derivative_bound(exponent, sat)
     worst = 0.0
     for creepage in np.geomspace(1e-7, 5e-2, 60):
         for q in (2e4, 7e4):
@@ -136,14 +170,14 @@ def test_curvature_bound_of_the_creep_forces(sat, exponent):
             # each component's own linear force (F = c xi f(Q): the bound holds for each,
             # and wheelset_contact uses the larger |F_lin| of both)
             lin = q**exponent * np.array([c_y * creepage, c_x * 0.7 * creepage])
-            h = 2e-3 * q
-            f = [np.array(creep_forces(q + j * h, *args)[:2]) for j in (-2, -1, 0, 1, 2)]
-            # fourth-order central second difference (its own error ~ h^4 F'''''/90)
-            d2 = (-f[0] + 16 * f[1] - 30 * f[2] + 16 * f[3] - f[4]) / (12 * h * h)
-            ratio = (np.abs(d2) / (lin / q**2)).max()
-            assert ratio <= k * (1 + 1e-4) + 1e-9, (creepage, q, ratio, k)
+            h = 4e-3 * q
+            f = [np.array(creep_forces(q + j * h, *args)[:2]) for j in (-3, -2, -1, 1, 2, 3)]
+            # (-f(3h) + 8 f(2h) - 13 f(h) + 13 f(-h) - 8 f(-2h) + f(-3h)) / (8 h^3)
+            d3 = (-f[5] + 8 * f[4] - 13 * f[3] + 13 * f[2] - 8 * f[1] + f[0]) / (8 * h**3)
+            ratio = (np.abs(d3) / (lin / q**3)).max()
+            assert ratio <= k3 * (1 + 1e-3) + 1e-9, (creepage, q, ratio, k3)
             worst = max(worst, ratio)
-    assert worst >= 0.4 * k
+    assert worst >= 0.25 * k3
 
 
 def _sum_y_after_one_evaluation(model, t, x, guess):
@@ -160,10 +194,12 @@ def _sum_y_after_one_evaluation(model, t, x, guess):
 
 @pytest.mark.parametrize("law,saturation", [(0, SAT_NONE), (1, SAT_POLACH)])
 def test_an_unevaluated_newton_step_is_accepted_only_within_the_tolerance(law, saturation):
-    """From a guess 0.05 N off the root, one evaluation and the Newton step accepted on its
-    bound give sum(Y) within the tolerance (a single evaluation alone is off by about the
-    guess's error); from a guess 1 kN off the bound refuses the step, and the one evaluation
-    is what comes back (off by far more than the tolerance)."""
+    """From a guess 0.05 N or 5 N off the root, one evaluation and the second-order step
+    accepted on its bound give sum(Y) within the tolerance (a single evaluation alone is off
+    by about the guess's error; the first-order step with a bound of the curvature, before
+    0.10, refused the 5 N guess); from a guess 1 kN off the bound refuses the step, and the
+    one evaluation is what comes back (off by far more than the tolerance) wherever the
+    creep forces are not nearly linear in the loads."""
     model = _model(law, saturation)
     t_out = np.linspace(0.0, 1.0, 201)
     X = FastBatchedModel(model.vehicle, model.params).integrate(
@@ -171,13 +207,20 @@ def test_an_unevaluated_newton_step_is_accepted_only_within_the_tolerance(law, s
     one = BatchedModel(model.vehicle, subset_parameters(model.params, [0]))
     full = pack(one, LOAD_TOLERANCE, 40)
     tol = LOAD_TOLERANCE * one.q0.sum(axis=-1).ravel()
+    refused = 0
     for k in (60, 120, 200):  # after the run-in, in and out of flange contact
         t, x = t_out[k], X[k, 0]
         sc = scratch(full)
         case_eval(0, t, x, full, sc, True)  # the converged answer (outputs: no shortcut)
         root = scratch_parts(full, sc).wheelset[:, _SUMY].copy()
-        near = _sum_y_after_one_evaluation(one, t, x, root + 0.05)
-        assert np.all(np.abs(near - root) <= 2 * tol), (t, (near - root) / tol)
-        far = _sum_y_after_one_evaluation(one, t, x, root + 1e3)
-        assert np.all(np.abs(far - root) > 1e3 * tol), (t, (far - root) / tol)
+        for off in (0.05, 5.0):
+            near = _sum_y_after_one_evaluation(one, t, x, root + off)
+            assert np.all(np.abs(near - root) <= 2 * tol), (off, t, (near - root) / tol)
+        # 1 kN off: refused (the one evaluation comes back, far off) where the creep forces
+        # are large, accepted within the tolerance only where they are so small that even
+        # this step's third-order remainder is (the rear wheelsets at rest); never between
+        far = np.abs(_sum_y_after_one_evaluation(one, t, x, root + 1e3) - root)
+        assert np.all((far <= 2 * tol) | (far > 1e3 * tol)), (t, far / tol)
+        refused += int(np.sum(far > 1e3 * tol))
+    assert refused >= 3
 

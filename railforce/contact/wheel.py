@@ -30,7 +30,7 @@ import math
 
 import numpy as np
 
-from railforce._jit import flat_arrays, jit, jit_leaf
+from railforce._jit import flat_arrays, jit, jit_inline, jit_leaf
 from railforce.contact.creep import SAT_NONE, SAT_POLACH, SAT_SHEN_HEDRICK_ELKINS  # codes
 from railforce.contact.fastsim import flange_table_forces
 
@@ -91,10 +91,10 @@ def flange_force(w, w_dot, clearance, rail_stiffness, rail_damping, ramp_length)
     vertical part ``H / tan(gamma_1)``.
     """
     pen = w - clearance
-    closed = pen > 0.0
-    ramp = min(max(pen / ramp_length, 0.0), 1.0)
-    h = rail_stiffness * pen + rail_damping * ramp * w_dot if closed else 0.0
-    return max(h, 0.0), closed
+    if not pen > 0.0:  # open: the ramp's division is not made
+        return 0.0, False
+    ramp = min(pen / ramp_length, 1.0)
+    return max(rail_stiffness * pen + rail_damping * ramp * w_dot, 0.0), True
 
 
 @jit
@@ -134,55 +134,76 @@ def creep_forces(tread_load, lateral_creepage, longitudinal_creepage, c_x, c_y, 
 
 @jit
 def saturation_slope(force, normal, friction, mode):
-    """:func:`saturation` ``s(u)`` and ``u ds/du``, ``u = |F_lin| / (mu N)``: the factor's
-    logarithmic slope, for the derivative of the creep forces with respect to the load.
+    """:func:`saturation` ``s(u)``, ``u ds/du`` and ``u^2 d2s/du2``, ``u = |F_lin| / (mu N)``:
+    the factor and its logarithmic slopes, for the derivatives of the creep forces with
+    respect to the load.
 
-    Shen-Hedrick-Elkins: ``u s' = -u/3 + 2 u^2/27`` (``u < 3``), ``-1/u`` beyond; Polach,
-    ``eps = pi u / 4``: ``d/d eps (eps / (1 + eps^2) + arctan eps) = 2 / (1 + eps^2)^2``, so
-    ``u s' = 1 / (1 + eps^2)^2 - s``. The factor is computed as in :func:`saturation`."""
+    Shen-Hedrick-Elkins: ``u s' = -u/3 + 2 u^2/27``, ``u^2 s'' = 2 u^2/27`` (``u < 3``),
+    ``-1/u`` and ``2/u`` beyond; Polach, ``eps = pi u / 4``:
+    ``d/d eps (eps / (1 + eps^2) + arctan eps) = 2 / (1 + eps^2)^2``, so
+    ``u s' = 1 / (1 + eps^2)^2 - s`` and ``u^2 s'' = -4 eps^2 / (1 + eps^2)^3 - 2 u s'``. The
+    factor is computed as in :func:`saturation`."""
     if mode == SAT_NONE:
-        return 1.0, 0.0
+        return 1.0, 0.0, 0.0
     limit = friction * normal
     if limit <= 0.0:
-        return 0.0, 0.0
+        return 0.0, 0.0, 0.0
     u = force / limit
     if mode == SAT_SHEN_HEDRICK_ELKINS:
         if u < 3.0:
-            return 1.0 - u / 3.0 + u * u / 27.0, -u / 3.0 + 2.0 * u * u / 27.0
-        return 1.0 / u, -1.0 / u
+            return (1.0 - u / 3.0 + u * u / 27.0, -u / 3.0 + 2.0 * u * u / 27.0,
+                    2.0 * u * u / 27.0)
+        return 1.0 / u, -1.0 / u, 2.0 / u
     eps = 0.25 * math.pi * u  # Polach
     if eps < 1e-4:
-        return 1.0 - (2.0 / 3.0) * eps * eps, -(4.0 / 3.0) * eps * eps
+        e2 = eps * eps
+        return 1.0 - (2.0 / 3.0) * e2, -(4.0 / 3.0) * e2, -(4.0 / 3.0) * e2
     inv_d = 1.0 / (1.0 + eps * eps)  # one division for both terms
     s = (eps * inv_d + math.atan(eps)) / (2.0 * eps)
-    return s, inv_d * inv_d - s
+    us1 = inv_d * inv_d - s
+    return s, us1, -4.0 * eps * eps * inv_d * inv_d * inv_d - 2.0 * us1
 
 
-#: ``sup |u s'(u)|`` and ``sup |u^2 s''(u)|`` of each saturation ``s`` over ``u >= 0``, rounded
-#: up (:func:`curvature_bound`). Shen-Hedrick-Elkins: ``u s' = -u/3 + 2 u^2/27`` is largest in
-#: size at ``u = 9/4`` (3/8) and ``-1/u`` beyond 3, ``u^2 s'' = 2 u^2 / 27`` and ``2 / u`` beyond 3
-#: (2/3 at u = 3). Polach: 0.40200 at u = 1.514 and 0.54717 at u = 2.415, from a grid of 2.2
-#: million points over 0.01-1e7 (both vanish at either end; tests/test_load_newton.py checks the
-#: bound against finite differences of the forces).
+#: ``sup |u s'(u)|`` and ``sup |u^2 s''(u)|`` of each saturation ``s`` over ``u >= 0``,
+#: rounded up (:func:`third_derivative_bound`). Shen-Hedrick-Elkins: ``u s' = -u/3 + 2 u^2/27``
+#: is largest in size at ``u = 9/4`` (3/8) and ``-1/u`` beyond 3, ``u^2 s'' = 2 u^2 / 27`` and
+#: ``2 / u`` beyond 3 (2/3 at u = 3). Polach: 0.40200 at u = 1.514 and 0.54717 at u = 2.415,
+#: from a grid of 2.2 million points over 0.01-1e7 (both vanish at either end;
+#: tests/test_load_newton.py checks the bound against finite differences of the forces).
 SAT_SLOPE_SUP = ((0.0, 0.0), (0.375, 2.0 / 3.0), (0.403, 0.548))
 
 
+#: ``sup |u^3 s'''(u)|`` of each saturation (:func:`third_derivative_bound`), rounded up:
+#: Shen-Hedrick-Elkins 0 below u = 3 and ``-6/u`` beyond (2 at u = 3); Polach 1.25811 at
+#: u = 3.249 on the grid above, with
+#: ``u^3 s''' = -8 eps^2 / (1 + eps^2)^3 + 24 eps^4 / (1 + eps^2)^4 - 2 u s' - 4 u^2 s''``.
+SAT_THIRD_SUP = (0.0, 2.0, 1.259)
+
+
 @jit
-def curvature_bound(exponent, mode):
-    """``K`` with ``|d^2 F / dQ^2| <= K |F_lin(Q)| / Q^2`` for the creep forces of
+def third_derivative_bound(exponent, mode):
+    """``K3`` with ``|d^3 F / dQ^3| <= K3 |F_lin(Q)| / Q^3`` for the creep forces of
     :func:`creep_forces` at every load ``Q > 0`` and every creepage (``F_lin = c xi Q^p``).
 
-    With ``f(Q) = Q^p s(u)``, ``u = k Q^q``, ``q = p - 1``: ``f' = Q^(p-1) (p s + q u s')`` and
-    ``f'' = q Q^(p-2) (p s + (p + 2 q) u s' + q u^2 s'')``, so ``K = |q| (p sup s + |p + 2q|
-    sup |u s'| + |q| sup |u^2 s''|)`` with ``0 < s <= 1`` and the sups of
-    :data:`SAT_SLOPE_SUP` (2/9 for Kalker's p = 2/3 unsaturated, 0.283 under Polach). It
-    bounds the remainder of the forces' linear extrapolation in the load, by which
-    :func:`wheelset_contact` accepts a Newton step without evaluating the forces again."""
-    q = exponent - 1.0
+    With ``f(Q) = Q^p s(u)``, ``u = k Q^q``, ``q = p - 1``, ``sigma_k = u^k s^(k)(u)`` and
+    ``D = Q d/dQ`` (``D s = q sigma_1``, ``D sigma_1 = q (sigma_1 + sigma_2)``,
+    ``D sigma_2 = q (2 sigma_2 + sigma_3)``): ``Q^3 f''' = (D^3 - 3 D^2 + 2 D) f``, which is
+    ``Q^p (p q (p - 2) s + c1 sigma_1 + c2 sigma_2 + q^3 sigma_3)`` with
+    ``c1 = 3 p^2 q + 3 p q^2 + q^3 - 6 p q - 3 q^2 + 2 q`` and
+    ``c2 = 3 p q^2 + 3 q^3 - 3 q^2``. K3 is the sum of the coefficients' sizes times the sups
+    of :data:`SAT_SLOPE_SUP` and :data:`SAT_THIRD_SUP` (``0 < s <= 1``; 8/27 for Kalker's
+    p = 2/3 unsaturated, 0.495 under Polach). It bounds the remainder of the forces'
+    second-order extrapolation in the load, by which :func:`wheelset_contact` accepts its
+    second-order step without evaluating the forces again."""
+    p = exponent
+    q = p - 1.0
     # (the modes as saturation_slope reads them: any other than none and SHE is Polach)
-    a1, a2 = SAT_SLOPE_SUP[mode if mode == SAT_NONE or mode == SAT_SHEN_HEDRICK_ELKINS
-                           else SAT_POLACH]
-    return abs(q) * (exponent + abs(exponent + 2.0 * q) * a1 + abs(q) * a2)
+    m = mode if mode == SAT_NONE or mode == SAT_SHEN_HEDRICK_ELKINS else SAT_POLACH
+    a1, a2 = SAT_SLOPE_SUP[m]
+    c1 = 3.0 * p * p * q + 3.0 * p * q * q + q * q * q - 6.0 * p * q - 3.0 * q * q + 2.0 * q
+    c2 = 3.0 * p * q * q + 3.0 * q * q * q - 3.0 * q * q
+    return (abs(p * q * (p - 2.0)) + abs(c1) * a1 + abs(c2) * a2
+            + abs(q * q * q) * SAT_THIRD_SUP[m])
 
 
 @jit
@@ -193,7 +214,7 @@ def creep_forces_slope(tread_load, lateral_creepage, longitudinal_creepage, c_x,
 
     ``F = F_lin s(u)`` with ``F_lin ~ Q^p`` and ``u = |F_lin| / (mu Q) ~ Q^(p-1)``, so
     ``dF/dQ = (F_lin / Q) (p s + (p - 1) u s'(u))``; 0 for a wheel without load."""
-    fy, fx, k_y, dfy, dfx, _ = creep_forces_unit(
+    fy, fx, k_y, dfy, dfx, _, _, _ = creep_forces_unit(
         tread_load, lateral_creepage, longitudinal_creepage, c_x, c_y,
         creep_unit(lateral_creepage, longitudinal_creepage, c_x, c_y), exponent, sat_mode,
         friction)
@@ -210,22 +231,27 @@ def creep_unit(lateral_creepage, longitudinal_creepage, c_x, c_y):
     return math.sqrt(a * a + b * b)
 
 
-@jit
+@jit_inline
 def creep_forces_unit(tread_load, lateral_creepage, longitudinal_creepage, c_x, c_y, unit,
                       exponent, sat_mode, friction):
     """:func:`creep_forces_slope` with the load-independent ``unit`` of :func:`creep_unit`
-    given: ``|F_lin| = Q^p unit``, which is returned too, for :func:`curvature_bound`:
-    ``(F_y, F_x, K_y, dF_y/dQ, dF_x/dQ, |F_lin|)``."""
+    given: ``|F_lin| = Q^p unit``, which is returned too, for :func:`third_derivative_bound`,
+    and the second derivatives with respect to the load,
+    ``d2F/dQ2 = (F_lin / Q^2) (p q s + q (3 p - 2) u s' + q^2 u^2 s'')``, ``q = p - 1``:
+    ``(F_y, F_x, K_y, dF_y/dQ, dF_x/dQ, |F_lin|, d2F_y/dQ2, d2F_x/dQ2)``."""
     load = load_power(tread_load, exponent)
     k_y = c_y * load
     fy = -k_y * lateral_creepage
     fx = c_x * load * longitudinal_creepage
-    sat, usat = saturation_slope(load * unit, tread_load, friction, sat_mode)
+    sat, usat, u2sat = saturation_slope(load * unit, tread_load, friction, sat_mode)
     if tread_load > 0.0:
-        gain = (exponent * sat + (exponent - 1.0) * usat) / tread_load
+        q = exponent - 1.0
+        gain = (exponent * sat + q * usat) / tread_load
+        gain2 = ((exponent * q * sat + q * (3.0 * exponent - 2.0) * usat + q * q * u2sat)
+                 / (tread_load * tread_load))
     else:
-        gain = 0.0
-    return fy * sat, fx * sat, k_y, fy * gain, fx * gain, load * unit
+        gain = gain2 = 0.0
+    return fy * sat, fx * sat, k_y, fy * gain, fx * gain, load * unit, fy * gain2, fx * gain2
 
 
 @jit
@@ -306,10 +332,12 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
     static axle load, after at most ``load_passes`` evaluations: 3.16 on the benchmark's case
     on average from 0, where the secant method took four, 2.12 from the extrapolated guess
     (docs/performance.md, sections 5.2, 5.3). Without ``full`` it also stops at a Newton step
-    whose residual it can bound within :data:`ACCEPT_SHARE` of that tolerance without
-    evaluating the forces there (by :func:`curvature_bound`): sum(Y) is then the step, and the
-    longitudinal forces their linear extrapolation to its loads; 1.35 evaluations on average
-    (section 5.5). The answer depends on the guess by at most the tolerance.
+    corrected to second order whose residual it can bound within :data:`ACCEPT_SHARE` of that
+    tolerance without evaluating the forces there (by the forces' exact second derivatives
+    and :func:`third_derivative_bound`): sum(Y) is then the step, and the longitudinal forces
+    their second-order extrapolation to its loads; 1.35 evaluations on average with a
+    first-order step and a bound of the second derivatives (section 5.5), XXX with this one
+    (section 5.6). The answer depends on the guess by at most the tolerance.
 
     With ``full`` the per-wheel quantities are written into ``out[row]`` (``out`` of shape
     ``(rows, len(WHEEL_FIELDS), 2)``): the wheel loads are those in equilibrium with the
@@ -349,16 +377,22 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
         h_l, closed_l = flange_force(pen_l, wd_l, 0.0, k_rail, c_rail, ramp_length)
         h_r, closed_r = flange_force(pen_r, wd_r, 0.0, k_rail, c_rail, ramp_length)
         # the flange's creep forces: F_t along the contact plane's tangent (+y and up on the
-        # left flange, +y and down on the right one), F_x longitudinal
-        ft_l, fxf_l = flange_creep(h_l, sinf_l, slip_y / speed, (drf_l - dr_spin) / r0 + yaw_l,
-                                   cxf_l, cyf_l, friction_flange, ftab, f_l, 1.0)
-        ft_r, fxf_r = flange_creep(h_r, sinf_r, slip_y / speed, (drf_r - dr_spin) / r0 - yaw_l,
-                                   cxf_r, cyf_r, friction_flange, ftab, f_r, -1.0)
-        cosf_l = math.sqrt(max(1.0 - sinf_l * sinf_l, 0.0))
-        cosf_r = math.sqrt(max(1.0 - sinf_r * sinf_r, 0.0))
-        # vertical parts of the flange's normal and tangential forces
-        vfl_l = h_l / tanf_l + ft_l * sinf_l
-        vfl_r = h_r / tanf_r - ft_r * sinf_r
+        # left flange, +y and down on the right one), F_x longitudinal; the vertical parts of
+        # the flange's normal and tangential forces (nothing of it, and none of its divisions,
+        # where the flange is not in contact)
+        ft_l = fxf_l = ft_r = fxf_r = cosf_l = cosf_r = vfl_l = vfl_r = 0.0
+        if h_l > 0.0:
+            ft_l, fxf_l = flange_creep(h_l, sinf_l, slip_y / speed,
+                                       (drf_l - dr_spin) / r0 + yaw_l, cxf_l, cyf_l,
+                                       friction_flange, ftab, f_l, 1.0)
+            cosf_l = math.sqrt(max(1.0 - sinf_l * sinf_l, 0.0))
+            vfl_l = h_l / tanf_l + ft_l * sinf_l
+        if h_r > 0.0:
+            ft_r, fxf_r = flange_creep(h_r, sinf_r, slip_y / speed,
+                                       (drf_r - dr_spin) / r0 - yaw_l, cxf_r, cyf_r,
+                                       friction_flange, ftab, f_r, -1.0)
+            cosf_r = math.sqrt(max(1.0 - sinf_r * sinf_r, 0.0))
+            vfl_r = h_r / tanf_r - ft_r * sinf_r
     xi_l = (dr_l - dr_spin) / r0 + yaw_l
     xi_r = (dr_r - dr_spin) / r0 - yaw_l
     tol = load_tol * (q0_l + q0_r)
@@ -378,20 +412,24 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
     creepage = slip_y / speed
     unit_l = creep_unit(creepage, xi_l, cx_l, cy_l)  # |F_lin| / Q^p, fixed in the loop
     unit_r = creep_unit(creepage, xi_r, cx_r, cy_r)
-    # a Newton step is accepted unevaluated when its residual is bounded within the tolerance
-    # (not for the outputs, ``full``, whose loads are evaluated at the answer): the forces'
-    # linear extrapolation to the step's loads leaves a residual of at most
-    # 1/2 K b^2 d^2 sum(|F_lin| / Q_min^2), K of curvature_bound, b = r0 / (2 arm) the loads'
-    # change per unit of sum(Y), d the step
-    half_kb2 = 0.0 if full else 0.5 * curvature_bound(exponent, sat_mode) * (0.5 * lever) ** 2
+    # a step is accepted unevaluated when its residual is bounded within the tolerance (not
+    # for the outputs, ``full``, whose loads are evaluated at the answer): the second-order
+    # step d = d0 + G'' d0^2 / (2 (1 - G')) from the Newton step d0, with G's exact curvature
+    # G'' = b^2 (F_y,L'' + F_y,R''), b = r0 / (2 arm) the loads' change per unit of sum(Y)
+    # (the treads' normal components are linear in the loads while these stay positive),
+    # leaves a residual of at most |G''| (|d0 delta| + delta^2 / 2), delta = d - d0, and the
+    # third-order remainder K3 b^3 / 6 |d|^3 sum(|F_lin| / Q_min^3), K3 of
+    # third_derivative_bound
+    b = 0.5 * lever
+    k3 = 0.0 if full else third_derivative_bound(exponent, sat_mode) * b * b * b / 6.0
     sum_y = math.nan
     for _ in range(load_passes):
         q_diff = (roll_load - r0 * s_y + shift) * inv_arm
         qt_l = q0_l + 0.5 * (q_sum + q_diff) - vfl_l  # tread loads (the flange carries its
         qt_r = q0_r + 0.5 * (q_sum - q_diff) - vfl_r  # share)
-        fy_l, fx_l, k_l, dfy_l, dfx_l, lin_l = creep_forces_unit(
+        fy_l, fx_l, k_l, dfy_l, dfx_l, lin_l, d2fy_l, d2fx_l = creep_forces_unit(
             qt_l, creepage, xi_l, cx_l, cy_l, unit_l, exponent, sat_mode, friction)  # (6), (7)
-        fy_r, fx_r, k_r, dfy_r, dfx_r, lin_r = creep_forces_unit(
+        fy_r, fx_r, k_r, dfy_r, dfx_r, lin_r, d2fy_r, d2fx_r = creep_forces_unit(
             qt_r, creepage, xi_r, cx_r, cy_r, unit_r, exponent, sat_mode, friction)
         # lateral force of the rail on the wheel (the flange's friction: 0 in the conicity
         # model)
@@ -405,24 +443,33 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
         if res < 0.0:
             neg = s_y
         # Newton: G' = r0 / (2 arm) (d y_R / d Q_R - d y_L / d Q_L)
-        slope = 0.5 * lever * ((sl_l if qt_l > 0.0 else 0.0) + (sl_r if qt_r > 0.0 else 0.0)
-                               + dfy_r - dfy_l)
+        slope = b * ((sl_l if qt_l > 0.0 else 0.0) + (sl_r if qt_r > 0.0 else 0.0)
+                     + dfy_r - dfy_l)
         step = s_y + res / (1.0 - slope)
         if pos == pos and neg == neg and (not (step - pos) * (step - neg) < 0.0
                                           or abs(res) > 0.5 * abs(r_old)):
             step = 0.5 * (pos + neg)  # bisection of the bracket
         elif not full:
-            d = step - s_y
-            dq = 0.5 * lever * d  # the loads' change: Q_L - dq, Q_R + dq
+            d0 = step - s_y
+            g2 = b * b * (d2fy_l + d2fy_r)
+            delta = 0.5 * g2 * d0 * d0 / (1.0 - slope)
+            d = d0 + delta
+            dq = b * d  # the loads' change: Q_L - dq, Q_R + dq
             ql = qt_l - abs(dq)  # the least loads on the way
             qr = qt_r - abs(dq)
-            if ql > 0.0 and qr > 0.0 and (half_kb2 * d * d * (lin_l * qr * qr + lin_r * ql * ql)
-                                          <= ACCEPT_SHARE * tol * (ql * ql) * (qr * qr)):
-                # G's linear extrapolation to the step is the step itself (Newton)
-                sum_y = step
-                fx_l -= dfx_l * dq
-                fx_r += dfx_r * dq
-                break
+            if ql > 0.0 and qr > 0.0:
+                l3 = ql * ql * ql
+                r3 = qr * qr * qr
+                ad = abs(d)
+                if ((abs(g2) * (abs(d0 * delta) + 0.5 * delta * delta) * l3 * r3
+                     + k3 * ad * ad * ad * (lin_l * r3 + lin_r * l3))
+                        <= ACCEPT_SHARE * tol * l3 * r3):
+                    # G's second-order extrapolation to the step is the step itself, the
+                    # longitudinal forces their second-order extrapolation
+                    sum_y = s_y + d
+                    fx_l += (0.5 * d2fx_l * dq - dfx_l) * dq
+                    fx_r += (0.5 * d2fx_r * dq + dfx_r) * dq
+                    break
         r_old = res
         s_y = step
     if sum_y != sum_y:
