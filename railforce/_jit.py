@@ -112,11 +112,14 @@ def jit_leaf(func):
 
 
 def jit_inline(func):
-    """:func:`jit_leaf`, inlined into each caller by numba (``inline="always"``), for the
-    small functions that make views of a caller's arrays (railforce.solver.rhs.arrays): a
-    call that returns a tuple of views writes each view's 7-11 words to memory and reads them
-    back. A call of an inlined function must have at most 30 arguments (CPython passes more
-    as one tuple, which numba does not inline)."""
+    """:func:`jit_leaf`, inlined into each of its callers by numba (``inline="always"``): for
+    the functions of the right-hand side whose call costs more than their work or stands in
+    LLVM's way: the views of the packed model (railforce.solver.rhs.arrays: a call that
+    returns a tuple of views writes each view's 7-11 words to memory and reads them back), a
+    wheel's creep forces, and a wheelset's contact, whose arguments case_eval copied for
+    every call (docs/performance.md, section 5.6). In a caller with numba's reference counts
+    the inlined code has them too. A call of an inlined function must have at most 30
+    arguments (CPython passes more as one tuple, which numba does not inline)."""
     if _numba_njit is None:  # pragma: no cover
         return func
     return _numba_njit(cache=True, nogil=True, error_model="numpy", _nrt=False,

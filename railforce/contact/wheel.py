@@ -4,7 +4,9 @@ These functions are the only implementation of the contact physics in railforce:
 integrator's right-hand side (:mod:`railforce.solver.rhs`), the output evaluation of every
 history, the stability analysis and the numpy-facing functions of
 :mod:`railforce.contact.geometry` and :mod:`railforce.contact.creep` call them. They take and
-return floats (SI units), so that numba compiles them once and inlines them into the kernel.
+return floats (SI units), so that numba compiles them once and inlines them into the kernel;
+:func:`wheelset_contact` takes its parameters as two rows (:data:`WP_R0` ..., :data:`CP_V` ...)
+and is inlined into railforce.solver.rhs.case_eval by numba itself.
 docs/model.md ("Wheel-rail contact", "Creep laws", "Wheel loads") derives each of them.
 
 Sign conventions (docs/glossary.md): each wheel is described by its *outward* displacement
@@ -30,7 +32,7 @@ import math
 
 import numpy as np
 
-from railforce._jit import flat_arrays, jit, jit_inline, jit_leaf
+from railforce._jit import flat_arrays, jit, jit_inline
 from railforce.contact.creep import SAT_NONE, SAT_POLACH, SAT_SHEN_HEDRICK_ELKINS  # codes
 from railforce.contact.fastsim import flange_table_forces
 
@@ -44,6 +46,23 @@ DAMPING_RAMP = 1e-4
 #: residual must lie for :func:`wheelset_contact` to accept it (1/16: an accepted step leaves
 #: the loads well inside the tolerance, as an evaluated, quadratically converged one does).
 ACCEPT_SHARE = 1.0 / 16.0
+
+
+#: The parameters of a wheelset's contact, the row ``wp`` of :func:`wheelset_contact`: wheel
+#: radius [m], half the distance of the contact points [m], tread and flange conicity, sine
+#: and tangent of the flange angle, the static wheel loads [N], the creep coefficients per
+#: ``Q^p``, each wheel's table of the profile contact (-1: the conicity model) and its
+#: flange's FASTSIM table (-1: none).
+(WP_R0, WP_L0, WP_NT, WP_NF, WP_SING1, WP_TANG1, WP_Q0L, WP_Q0R, WP_CX, WP_CY, WP_TL, WP_TR,
+ WP_FL, WP_FR) = range(14)
+N_WP = 14
+#: The parameters of a case's contact, the row ``cp`` of :func:`wheelset_contact`: speed
+#: [m/s], the exponent p of the creep coefficients, the saturation's code, friction, the
+#: flange clearances [m], the rail's lateral stiffness [N/m] and damping [N s/m], the
+#: flange's friction, and the grid of the profile contact's tables (first w, step) [m].
+(CP_V, CP_KEXP, CP_SAT, CP_MU, CP_CLRL, CP_CLRR, CP_KRAIL, CP_CRAIL, CP_MUF, CP_TW0,
+ CP_TDW) = range(11)
+N_CP = 11
 
 
 #: Per-wheel outputs of :func:`wheelset_contact` (first axis of its ``out``), both wheels
@@ -308,18 +327,19 @@ def flange_creep(h, sin_f, slip_lateral, xi_long, c_x, c_y, friction, ftab, k, s
     return side * ty * mun, tx * mun
 
 
-@jit_leaf
+@jit_inline
 def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r, q_sum,
-                     roll_load, speed, r0, l0, n_t, n_f, sin_g1, tan_g1, q0_l, q0_r, c_x, c_y,
-                     exponent, sat_mode, friction, clr_l, clr_r, k_rail, c_rail, root_width,
-                     ramp_length, load_tol, load_passes, curvature, out, row, full,
-                     tab, t_l, t_r, t_w0, t_dw, friction_flange, ftab, f_l, f_r, s_start):
+                     roll_load, curvature, wp, cp, root_width, ramp_length, load_tol,
+                     load_passes, tab, ftab, out, row, full, s_start):
     """The contact forces of one wheelset: ``(sum Y, M_z)`` on the wheelset.
 
     ``y, psi`` and rates: wheelset lateral displacement and yaw; ``eta_*``: lateral rail
     positions and rates; ``q_sum``: dynamic part of ``Q_L + Q_R`` from the vertical equilibrium;
     ``roll_load``: ``J_x phi'' - f_phi``, the roll equilibrium without the contact moment;
-    ``curvature``: the track's at the wheelset (its frame turns at ``v kappa``). The
+    ``curvature``: the track's at the wheelset (its frame turns at ``v kappa``); ``wp`` and
+    ``cp``: the wheelset's and the case's parameters (rows laid out as :data:`WP_R0` ... and
+    :data:`CP_V` ...: a few arrays, not some fifty numbers, are passed on each call), ``tab``
+    and ``ftab`` the tables of the profile contact and of the flange's FASTSIM. The
     wheel loads carry the roll moment ``r0 sum(Y)``, and ``sum(Y) = G(sum(Y))`` depends on them
     (normal components ``-Q tan(delta)``, ``K ~ Q^p``, saturation at ``mu Q``): the fixed point
     is solved per wheelset by Newton's method from ``S = s_start`` (the caller's first guess:
@@ -343,6 +363,13 @@ def wheelset_contact(y, y_dot, psi, psi_dot, eta_l, eta_r, eta_dot_l, eta_dot_r,
     ``(rows, len(WHEEL_FIELDS), 2)``): the wheel loads are those in equilibrium with the
     returned forces.
     """
+    r0, l0, n_t, n_f = wp[WP_R0], wp[WP_L0], wp[WP_NT], wp[WP_NF]
+    sin_g1, tan_g1, q0_l, q0_r = wp[WP_SING1], wp[WP_TANG1], wp[WP_Q0L], wp[WP_Q0R]
+    c_x, c_y = wp[WP_CX], wp[WP_CY]
+    t_l, t_r, f_l, f_r = int(wp[WP_TL]), int(wp[WP_TR]), int(wp[WP_FL]), int(wp[WP_FR])
+    speed, exponent, sat_mode, friction = cp[CP_V], cp[CP_KEXP], int(cp[CP_SAT]), cp[CP_MU]
+    clr_l, clr_r, k_rail, c_rail = cp[CP_CLRL], cp[CP_CLRR], cp[CP_KRAIL], cp[CP_CRAIL]
+    friction_flange, t_w0, t_dw = cp[CP_MUF], cp[CP_TW0], cp[CP_TDW]
     w_l = y - eta_l
     w_r = -(y - eta_r)
     wd_l = y_dot - eta_dot_l

@@ -30,7 +30,13 @@ from railforce.climb.model import MAX_POINTS, N_RAIL_ROWS, N_REC, N_WHEEL_ROWS
 from railforce.climb.vehicle import N_META, N_PRM, wheelset_climb
 from railforce.contact.tables import TABLE_FIELDS
 from railforce.contact.wheel import (
+    CP_CRAIL,
+    CP_MUF,
+    CP_TDW,
+    CP_V,
     DAMPING_RAMP,
+    N_CP,
+    N_WP,
     ROOT_WIDTH,
     W_CONTACT_ANGLE,
     W_DIRECTING,
@@ -39,6 +45,10 @@ from railforce.contact.wheel import (
     W_RAIL_SHIFT,
     W_WHEEL_LOAD,
     WHEEL_FIELDS,
+    WP_CY,
+    WP_FR,
+    WP_R0,
+    WP_TL,
     wheelset_contact,
 )
 from railforce.track.compiled import (
@@ -64,13 +74,19 @@ __all__ = ["PEAK_FIELDS", "WHEELSET_FIELDS", "Arrays", "Packed", "arrays", "batc
 # static centre height, roll and rolling radius; the indices of its z and phi in the free
 # vector; the static contact force and roll moment; the indices of its left and right rail
 # heads' lateral coordinates in the free vector and each wheel's static lateral contact force)
+# (the contact's own parameters, wsp[..., _R0:_R0 + N_WP], in the order of
+# railforce.contact.wheel's WP_R0 ...: wheelset_contact reads that row)
 (_LAG, _MW, _JX, _R0, _L0, _NT, _NF, _SING1, _TANG1, _Q0L, _Q0R, _CX, _CY, _TL, _TR, _FL,
  _FR, _CSET, _Z0, _PHI0, _RS, _IZ, _IPH, _FZ0, _MX0, _IRL, _IRR, _FY0L, _FY0R) = range(29)
 _NWSP = 29
-# per-case parameters (last axis of Packed.cp); then three for curved track, then the
-# flange's friction and the grid of the profile contact's tables
-(_V, _KEXP, _SAT, _MU, _CLRL, _CLRR, _KRAIL, _CRAIL, _CURVED, _LAGREF, _DSG0, _MUF, _TW0,
- _TDW) = range(14)
+# per-case parameters (last axis of Packed.cp): first the contact's, cp[:, :N_CP] in the
+# order of railforce.contact.wheel's CP_V ... (wheelset_contact reads that row), with the
+# flange's friction and the grid of the profile contact's tables; then three for curved track
+(_V, _KEXP, _SAT, _MU, _CLRL, _CLRR, _KRAIL, _CRAIL, _MUF, _TW0, _TDW, _CURVED, _LAGREF,
+ _DSG0) = range(14)
+assert (_R0 + WP_R0, _R0 + WP_CY, _R0 + WP_TL, _R0 + WP_FR, _FR - _R0 + 1) == (
+    _R0, _CY, _TL, _FR, N_WP)
+assert (CP_V, CP_CRAIL, CP_MUF, CP_TDW, _TDW + 1) == (_V, _CRAIL, _MUF, _TDW, N_CP)
 _CLP = 14  # cp[:, _CLP:] the climb contact's parameter row (railforce.climb.model._params)
 _NCP = _CLP + N_PRM
 # per-body parameters (last axis of Packed.bodies) and index rows (axis 0 of Packed.bidx)
@@ -737,11 +753,8 @@ def case_eval(c, t, x, packed, sb, full):
             kappa = wsd[0, i]
         sum_y, m_z = wheelset_contact(
             x[iy], x[nf + iy], x[ipsi], x[nf + ipsi], eta[i, 0], eta[i, 1], vel[i, 0],
-            vel[i, 1], q_sum, roll_load, cp[_V], wp[_R0], l0, wp[_NT], wp[_NF], wp[_SING1],
-            wp[_TANG1], wp[_Q0L], wp[_Q0R], wp[_CX], wp[_CY], cp[_KEXP], int(cp[_SAT]),
-            cp[_MU], cp[_CLRL], cp[_CLRR], cp[_KRAIL], cp[_CRAIL], P.root_width, P.ramp,
-            P.load_tol, P.load_passes, kappa, wout, i, full, P.tab, int(wp[_TL]),
-            int(wp[_TR]), cp[_TW0], cp[_TDW], cp[_MUF], P.ftab, int(wp[_FL]), int(wp[_FR]),
+            vel[i, 1], q_sum, roll_load, kappa, wp[_R0:_R0 + N_WP], cp[:N_CP], P.root_width,
+            P.ramp, P.load_tol, P.load_passes, P.tab, P.ftab, wout, i, full,
             _first_guess(warm[c, i], t))
         _remember(warm[c, i], t, sum_y)
         qdd[iy] += sum_y
