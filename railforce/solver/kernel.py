@@ -133,8 +133,9 @@ def group_by_speed(speed, ratio=1.5, max_size=None) -> list[np.ndarray]:
 # another inlined copy of the kernel for LLVM to optimise, and compile time grows with them.
 # The functions called per evaluation that take arrays and make none are compiled without
 # reference counting (railforce._jit.jit_leaf). The dopri5 loop calls case_eval itself, not
-# through _group_rhs: numba passes the Packed arrays and the scratch member by member, some
-# 400 words on the stack per call, and each level of calls costs that again.
+# through _group_rhs: each level of calls passes the model and the scratch again (some 400
+# words on the stack per call while they were 40-odd arrays; three buffers and one since
+# rhs.Packed became flat, docs/performance.md section 5.6).
 # ----------------------------------------------------------------------------------------
 @jit_leaf
 def _group_rhs(cases, t, Xg, P, out, sb):
@@ -279,8 +280,8 @@ def _dopri5_chunk(cases, t_out, k0, k1, X, K, state, rtol, atol, max_step, limit
                             acc[j] += a * K[m, g, j]
                     for j in range(ns):
                         Xi[g, j] = X[g, j] + h_try * acc[j]
-                # (_group_rhs written out: each call passes P and the scratch, some 400
-                # words on the stack, and one level of it was 5 % of the time)
+                # (_group_rhs written out: each call passes P and the scratch, and one level
+                # of it was 5 % of the time while they were 40-odd arrays)
                 ti = t + _C_VEC[i] * h_try
                 for g in range(ng):
                     case_eval(cases[g], ti, Xi[g], P, sb, False)

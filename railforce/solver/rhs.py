@@ -8,7 +8,8 @@ Eq. (3). The integrators of :mod:`railforce.solver.kernel` call it for the accel
 :meth:`railforce.solver.BatchedModel.evaluate_many` for every force of the histories, so what
 is integrated and what is reported are one computation.
 
-Layout (:class:`Packed`, built by :func:`pack` from a :class:`~railforce.solver.BatchedModel`):
+Layout (:class:`Arrays`, built by :func:`pack` from a :class:`~railforce.solver.BatchedModel`
+and passed as the flat buffers of :class:`Packed`, which :func:`arrays` reads back as views):
 
 - the matrices ``[K_ff C_ff K_fp C_fp]`` and ``[K_pf C_pf K_pp C_pp]`` as sparse rows (the
   union of the non-zero patterns of the batch's vehicles), M as its diagonal inverse, the
@@ -130,7 +131,7 @@ ARRAY_FIELDS = (
     ("dsg_val", "f", 3), ("dsg_curv", "f", 3), ("tab", "f", 3), ("ftab", "f", 4),
     ("clf", "f", 1), ("cli", "i", 1),
 )
-_CLI = 26  # ARRAY_FIELDS' cli
+_CLI = [name for name, _, _ in ARRAY_FIELDS].index("cli")  # (_scratch_offsets reads it)
 _LAY = 5  # Packed.lay: per array its offset in its buffer and up to four dimensions
 #: What the compiled functions receive: the numbers of :class:`Arrays` and every array of it
 #: in three flat buffers (``f``, ``i``, ``u``) with the layout ``lay``. numba passes a
