@@ -941,6 +941,10 @@ def verdict_texts(block: dict, lang: Lang, *, n_criteria: int) -> dict:
                   t("v_creep_flag") if creep else t("v_creep_no")))
     a = block.get("assumptions") or {}
     facts.append(("v_law", law_text(a.get("creep_law"), a.get("saturation"), L)))
+    # what the vehicle's numbers rest on before the contact's and friction's details: page 1
+    # promises it, and a violated run's reasons can push the block's last lines to page 2
+    facts.append(("v_params", params_text(a.get("parameters_assumed"),
+                                          a.get("parameters_total"), L)))
     prof = a.get("profiles")
     if prof:  # since 0.6.0: the contact model the verdict rests on
         incl = prof.get("inclination") or 0.0
@@ -970,8 +974,6 @@ def verdict_texts(block: dict, lang: Lang, *, n_criteria: int) -> dict:
         facts.append(("v_eq20", t("v_eq20_text", xi=_short(L, e["xi"]),
                                   b3=_short(L, e["frame_force_arm_m"] * 1e3, "mm", 1),
                                   xi_why=t(xi_why), b3_why=t(b3_why))))
-    facts.append(("v_params", params_text(a.get("parameters_assumed"),
-                                          a.get("parameters_total"), L)))
     return {"status": status, "headline": t(f"v_{status}"), "reasons": reasons,
             "recorded": (t("v_recorded", text="; ".join(r.rstrip(".;") for r in recorded))
                          if recorded else None),
