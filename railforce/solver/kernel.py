@@ -163,8 +163,9 @@ def _bad_case(X, limit):
 def _record(t, cases, X, P, peaks, t_start, sb):
     """At an output time: update the running extremes. The integrators call it only when
     there are extremes to keep: a call of this njit function reference-counts ``P`` and the
-    scratch (about 50 arrays, docs/performance.md section 5): about 3 % of the benchmark's
-    case when it was called at every output time to store the states."""
+    scratch (about 50 arrays until they became four buffers, docs/performance.md sections 5
+    and 5.6): about 3 % of the benchmark's case when it was called at every output time to
+    store the states."""
     outs = np.empty((len(PEAK_FIELDS), P.nws, 2))
     sc = scratch_parts(P, sb)
     for g in range(cases.size):
@@ -193,9 +194,9 @@ DERAILED = 3
 def _on_climb(cases, P):
     """Whether a case of the group is on the climb contact (contact.model: climb), whose
     derailed test runs after each accepted step. The other models skip the test's call: as
-    an njit function (it takes ``P`` and the scratch, about 50 arrays, each reference-counted
-    on entry and exit: docs/performance.md, section 5) it cost 4-5 % of the benchmark's case
-    on the conicity model, where the test has nothing to do."""
+    an njit function (it took ``P`` and the scratch, then about 50 arrays, each
+    reference-counted on entry and exit: docs/performance.md, section 5) it cost 4-5 % of the
+    benchmark's case on the conicity model, where the test has nothing to do."""
     wsp = arrays(P).wsp
     for g in range(cases.size):
         if wsp[cases[g], 0, _CSET] >= 0.0:

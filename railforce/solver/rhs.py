@@ -478,19 +478,15 @@ ScratchParts = namedtuple("ScratchParts", "eta big qdd wheel wheelset warm margi
 
 @jit
 def scratch_parts(P, sb):
-    """Parts 0, 3, 5, 6, 7, 13 and 15 of the scratch ``sb`` as :func:`scratch_views` gives
-    them, for the functions with numba's reference counts and for Python: the rail positions,
+    """Parts 0, 3, 5, 6, 7, 13 and 15 of the scratch ``sb``, those of :func:`scratch_views`,
+    for the functions with numba's reference counts and for Python: the rail positions,
     ``big``, the accelerations, the per-wheel and per-wheelset outputs, the first guesses of
-    the wheel loads and the derailed margins (:class:`ScratchParts`). (A view returned by a
-    function without reference counts, as scratch_views is, must not reach a function that
-    has them: it would release a reference it was never given.)"""
-    nws, n = P.nws, P.n
-    o = _scratch_offsets(P)
-    return ScratchParts(sb[o[0]:o[1]].reshape((nws, 4)), sb[o[3]:o[4]], sb[o[5]:o[6]],
-                        sb[o[6]:o[7]].reshape((nws, _NWF, 2)),
-                        sb[o[7]:o[8]].reshape((nws, len(WHEELSET_FIELDS))),
-                        sb[o[13]:o[14]].reshape((n, nws, 4)),
-                        sb[o[15]:o[16]].reshape((n, nws, 2)))
+    the wheel loads and the derailed margins (:class:`ScratchParts`). scratch_views is
+    inlined here, so its views are made with the reference counts of this function (a view
+    *returned* by a function without them must not reach one that has them: it would release
+    a reference it was never given)."""
+    v = scratch_views(P, sb)
+    return ScratchParts(v[0], v[3], v[5], v[6], v[7], v[13], v[15])
 
 
 @jit_leaf
@@ -606,11 +602,11 @@ def climb_pair(clf, cli, cs):
     o_r = k * sw
     o_m = o_r + k * sr
     o_h = o_m + k * 2 * N_META
-    return (clf[cs * sw:(cs + 1) * sw].reshape((2, N_WHEEL_ROWS, nw)),
-            clf[o_r + cs * sr:o_r + (cs + 1) * sr].reshape((2, N_RAIL_ROWS, nu)),
-            clf[o_m + cs * 2 * N_META:o_m + (cs + 1) * 2 * N_META].reshape((N_META, 2)),
-            cli[4 + cs * 4:8 + cs * 4].reshape((2, 2)),
-            clf[o_h + cs * 7 * nh:o_h + (cs + 1) * 7 * nh].reshape((7, nh)))
+    return (view(clf, cs * sw, (2, N_WHEEL_ROWS, nw)),
+            view(clf, o_r + cs * sr, (2, N_RAIL_ROWS, nu)),
+            view(clf, o_m + cs * 2 * N_META, (N_META, 2)),
+            view(cli, 4 + cs * 4, (2, 2)),
+            view(clf, o_h + cs * 7 * nh, (7, nh)))
 
 
 @jit_leaf
